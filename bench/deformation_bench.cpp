@@ -15,7 +15,7 @@ using namespace telenano;
 surface::HeightMap scan_of(std::size_t n) {
   const double side = static_cast<double>(n) * 1e-9;  // 1 nm pixels
   surface::HeightMap m = surface::make_height_map(n, n, side, side);
-  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = 1e-9 * std::sin(0.001 * static_cast<double>(i));
+  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<surface::Sample>(1e-9 * std::sin(0.001 * static_cast<double>(i)));
   return m;
 }
 

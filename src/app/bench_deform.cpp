@@ -25,7 +25,7 @@ surface::HeightMap bench_scan(std::size_t n) {
   surface::HeightMap m = surface::make_height_map(n, n, side, side);
   for (std::size_t r = 0; r < n; ++r)
     for (std::size_t c = 0; c < n; ++c)
-      m.at(r, c) = 1e-9 * std::sin(0.05 * static_cast<double>(c)) * std::cos(0.03 * static_cast<double>(r));
+      m.set(r, c, 1e-9 * std::sin(0.05 * static_cast<double>(c)) * std::cos(0.03 * static_cast<double>(r)));
   return m;
 }
 

@@ -2,6 +2,12 @@
 // .gwy (128 MiB) from the page cache against the memcpy rate of the same
 // machine in the same run (goal: gsf >= 50 % of memcpy), and the cost of one
 // bilinear sample (goal <= 50 ns).
+//
+// The reads free each map before the next, as a program reloading a scan
+// does, so the sample storage comes back from the kept blocks
+// (sample_storage.hpp) like memcpy's already-touched buffers. Reads into
+// fresh memory, which pay the kernel's page faults and zeroing, are timed
+// apart against a memcpy into fresh memory of the same size.
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -82,6 +88,19 @@ void run_bench_surface(bool json, std::size_t n) {
   }, 9);
   const double t_gwy = median_seconds([&] { do_not_optimize(surface::read_gwy_file(gwy).channels.front().data[7]); }, 7);
   const double t_memcpy = std::min(t_memcpy_before, memcpy_block());
+  // Fresh memory on both sides: no kept block, and a memcpy into a block
+  // of the map's size just allocated (the same huge-page storage).
+  const double t_gsf_fresh = median_seconds([&] {
+    surface::detail::release_kept_samples();
+    do_not_optimize(surface::read_gsf_file(gsf).channels.front().data[7]);
+  }, 7);
+  const double t_memcpy_fresh = median_seconds([&] {
+    surface::detail::release_kept_samples();
+    surface::HeightData fresh(bytes / sizeof(surface::Sample));
+    std::memcpy(fresh.data(), src.get(), bytes);
+    do_not_optimize(fresh[bytes / 8]);
+  }, 7);
+  surface::detail::release_kept_samples();
 
   // The haptic loop samples near the tip: points in a 1 um square (the
   // figure the goal is about); points spread over the whole 128 MiB map give
@@ -109,6 +128,7 @@ void run_bench_surface(bool json, std::size_t n) {
   const double mb = 1e6;
   const double gsf_rate = gsf_bytes / t_gsf / mb, gwy_rate = gwy_bytes / t_gwy / mb;
   const double mem_rate = gsf_bytes / t_memcpy / mb, reuse_rate = gsf_bytes / t_reuse / mb;
+  const double fresh_rate = gsf_bytes / t_gsf_fresh / mb, mem_fresh_rate = gsf_bytes / t_memcpy_fresh / mb;
   if (json) {
     print_json({{"gsf_read_MBps", gsf_rate},
                 {"gwy_read_MBps", gwy_rate},
@@ -116,6 +136,9 @@ void run_bench_surface(bool json, std::size_t n) {
                 {"gsf_vs_memcpy", gsf_rate / mem_rate},
                 {"gsf_read_reuse_MBps", reuse_rate},
                 {"gsf_reuse_vs_memcpy", reuse_rate / mem_rate},
+                {"gsf_read_fresh_MBps", fresh_rate},
+                {"memcpy_fresh_MBps", mem_fresh_rate},
+                {"gsf_fresh_vs_memcpy_fresh", fresh_rate / mem_fresh_rate},
                 {"sample_bilinear_ns", ns},
                 {"sample_bilinear_cold_ns", ns_cold},
                 {"map_px", n}});
@@ -124,8 +147,10 @@ void run_bench_surface(bool json, std::size_t n) {
   std::cout << fmt::format("{} x {} map\n  gsf read   {:8.0f} MB/s ({:.0f} % of memcpy; goal >= 50 %)\n"
                            "  gsf reload {:8.0f} MB/s into an existing map ({:.0f} % of memcpy)\n"
                            "  gwy read   {:8.0f} MB/s\n  memcpy     {:8.0f} MB/s\n"
+                           "  fresh memory: gsf read {:.0f} MB/s, memcpy {:.0f} MB/s ({:.0f} %)\n"
                            "  bilinear   {:8.1f} ns/sample near the tip (goal <= 50 ns), {:.1f} ns spread over the map\n",
-                           n, n, gsf_rate, 100 * gsf_rate / mem_rate, reuse_rate, 100 * reuse_rate / mem_rate, gwy_rate, mem_rate, ns, ns_cold);
+                           n, n, gsf_rate, 100 * gsf_rate / mem_rate, reuse_rate, 100 * reuse_rate / mem_rate, gwy_rate, mem_rate,
+                           fresh_rate, mem_fresh_rate, 100 * fresh_rate / mem_fresh_rate, ns, ns_cold);
 }
 
 const RegisterBench kBenchSurface("surface", [](CLI::App& parent) {

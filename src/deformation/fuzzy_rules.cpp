@@ -65,7 +65,7 @@ void apply_rules_full(const surface::HeightMap& scan, const RuleSet& set, surfac
   for (std::size_t row = 0; row < scan.yres; ++row) {
     const double y = scan.y_of_row(row);
     for (std::size_t col = 0; col < scan.xres; ++col) {
-      out.at(row, col) = scan.at(row, col) + rule_output(set, scan.x_of_col(col), y);
+      out.set(row, col, scan.at(row, col) + rule_output(set, scan.x_of_col(col), y));
     }
   }
 }

@@ -58,7 +58,7 @@ SurfaceDeformer::SurfaceDeformer(surface::HeightMap scan, const DeformerParams& 
 PixelRect SurfaceDeformer::restore_last() noexcept {
   const PixelRect r = last_;
   for (std::size_t row = r.row0; row < r.row0 + r.rows; ++row) {
-    const double* src = scan_.data.data() + row * scan_.xres + r.col0;
+    const surface::Sample* src = scan_.data.data() + row * scan_.xres + r.col0;
     std::copy(src, src + r.cols, deformed_.data.data() + row * deformed_.xres + r.col0);
   }
   last_ = PixelRect{};
@@ -126,8 +126,8 @@ DeformationUpdate SurfaceDeformer::touch(const TipContact& contact) noexcept {
     const std::size_t row = p.row0 + k;
     const double y = scan_.y_of_row(row);
     const bool up = y >= y0;
-    const double* src = scan_.data.data() + row * scan_.xres;
-    double* dst = deformed_.data.data() + row * deformed_.xres;
+    const surface::Sample* src = scan_.data.data() + row * scan_.xres;
+    surface::Sample* dst = deformed_.data.data() + row * deformed_.xres;
     const double wy = ay_[k];
     // Two runs per row, left and right of x0, each with one rule: no branch
     // in the inner loop, which the compiler can then vectorise.
@@ -139,15 +139,15 @@ DeformationUpdate SurfaceDeformer::touch(const TipContact& contact) noexcept {
       const double row_part = r.b * y + r.c;  // consequent = a x + (b y + c)
       const double* w = ax_.data();
       const double* xs = xs_.data();
-      const double* in = src + p.col0;
-      double* res = dst + p.col0;
+      const surface::Sample* in = src + p.col0;
+      surface::Sample* res = dst + p.col0;
       const std::size_t j_end = seg_end[s] - p.col0;
       if (elastic) {
         for (std::size_t j = seg_begin[s] - p.col0; j < j_end; ++j)
-          res[j] = in[j] + w[j] * wy * (r.a * xs[j] + row_part);
+          res[j] = static_cast<surface::Sample>(in[j] + w[j] * wy * (r.a * xs[j] + row_part));
       } else {
         for (std::size_t j = seg_begin[s] - p.col0; j < j_end; ++j)
-          res[j] = std::min(res[j], in[j] + w[j] * wy * (r.a * xs[j] + row_part));
+          res[j] = std::min(res[j], static_cast<surface::Sample>(in[j] + w[j] * wy * (r.a * xs[j] + row_part)));
       }
     }
   }

@@ -38,7 +38,7 @@ runtime::StackConfig sequence_stack(const ExperimentConfig& config, const Deform
 
 double deepest(const surface::HeightMap& scan, const surface::HeightMap& deformed) {
   double d = 0.0;
-  for (std::size_t i = 0; i < scan.data.size(); ++i) d = std::max(d, scan.data[i] - deformed.data[i]);
+  for (std::size_t i = 0; i < scan.data.size(); ++i) d = std::max(d, double{scan.data[i]} - double{deformed.data[i]});
   return d;
 }
 

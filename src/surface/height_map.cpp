@@ -1,40 +1,13 @@
 #include "telenano/surface/height_map.hpp"
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
-#include <new>
-#include <sys/mman.h>
 
 #include <fmt/format.h>
 
 #include "telenano/core/error.hpp"
 
 namespace telenano::surface {
-
-namespace detail {
-namespace {
-constexpr std::size_t kLargeBlock = std::size_t{4} << 20;
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-}  // namespace
-
-void* allocate_samples(std::size_t bytes) {
-  if (bytes < kLargeBlock) return ::operator new(bytes);
-  const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, rounded);
-  if (p == nullptr) throw std::bad_alloc();
-  ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure just means small pages
-  return p;
-}
-
-void free_samples(void* p, std::size_t bytes) noexcept {
-  if (bytes < kLargeBlock) {
-    ::operator delete(p);
-  } else {
-    std::free(p);
-  }
-}
-}  // namespace detail
 
 std::pair<double, double> HeightMap::z_range() const noexcept {
   double lo = std::numeric_limits<double>::infinity();
@@ -105,8 +78,8 @@ std::size_t replace_non_finite(HeightMap& map, std::string_view file, std::strin
     throw FormatError(file, format, fmt::format("channel '{}' has no finite value", map.title));
   }
   const double mean = sum / static_cast<double>(finite);
-  for (double& v : map.data) {
-    if (!std::isfinite(v)) v = mean;
+  for (Sample& v : map.data) {
+    if (!std::isfinite(v)) v = static_cast<Sample>(mean);
   }
   map.metadata.emplace_back("telenano:non_finite_replaced", std::to_string(bad));
   return bad;

@@ -45,7 +45,7 @@ Plane level_plane(HeightMap& m) {
   const Plane p = fit_plane(m);
   for (std::size_t r = 0; r < m.yres; ++r) {
     const double base = p.a + p.by * m.y_of_row(r);
-    for (std::size_t c = 0; c < m.xres; ++c) m.at(r, c) -= base + p.bx * m.x_of_col(c);
+    for (std::size_t c = 0; c < m.xres; ++c) m.set(r, c, m.at(r, c) - (base + p.bx * m.x_of_col(c)));
   }
   return p;
 }
@@ -54,7 +54,7 @@ void flatten_lines(HeightMap& m, LineMethod method) {
   m.validate("height map");
   std::vector<double> row(m.xres);
   for (std::size_t r = 0; r < m.yres; ++r) {
-    double* z = m.data.data() + r * m.xres;
+    Sample* z = m.data.data() + r * m.xres;
     double offset = 0.0;
     if (method == LineMethod::mean) {
       for (std::size_t c = 0; c < m.xres; ++c) offset += z[c];
@@ -66,7 +66,7 @@ void flatten_lines(HeightMap& m, LineMethod method) {
       offset = *mid;
       if (m.xres % 2 == 0) offset = 0.5 * (offset + *std::max_element(row.begin(), mid));
     }
-    for (std::size_t c = 0; c < m.xres; ++c) z[c] -= offset;
+    for (std::size_t c = 0; c < m.xres; ++c) z[c] = static_cast<Sample>(z[c] - offset);
   }
 }
 
@@ -107,7 +107,7 @@ HeightMap resample(const HeightMap& m, std::size_t xres, std::size_t yres, Inter
   out.metadata = m.metadata;
   for (std::size_t r = 0; r < yres; ++r) {
     const double y = out.y_of_row(r);
-    for (std::size_t c = 0; c < xres; ++c) out.at(r, c) = sample(m, out.x_of_col(c), y, how).z;
+    for (std::size_t c = 0; c < xres; ++c) out.set(r, c, sample(m, out.x_of_col(c), y, how).z);
   }
   return out;
 }

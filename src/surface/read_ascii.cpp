@@ -105,7 +105,7 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
       while (stop < e && !is_blank(*stop)) ++stop;
       i = static_cast<std::size_t>(stop - line.data());
       if (m.data.size() >= kMaxPixels) fail("more than 2^28 values");
-      m.data.push_back(v);
+      m.data.push_back(static_cast<Sample>(v));
       ++count;
     }
     if (count == 0) continue;
@@ -123,7 +123,7 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
   const ParsedUnit uz = parse_unit(options.z_unit.empty() ? std::string_view(z_unit_text) : std::string_view(options.z_unit));
   m.z_unit = uz.base;
   if (uz.factor != 1.0) {
-    for (double& v : m.data) v *= uz.factor;
+    for (Sample& v : m.data) v = static_cast<Sample>(v * uz.factor);
   }
   replace_non_finite(m, name, kFormat);
   SurfaceFile out;

@@ -21,53 +21,52 @@ namespace {
 constexpr std::string_view kFormat = "gsf";
 constexpr std::string_view kMagic = "Gwyddion Simple Field 1.0\n";
 
-// dst[i] = double(float32 LE at src + 4 i) * factor for i < n (no product
-// when !Scale: the same doubles as converting and then scaling, which is what
-// this replaced); returns false when a result is not finite. On x86-64 (SSE2
-// is part of the baseline) eight samples per step; the finiteness test is
-// v - v, NaN exactly when v is inf or NaN.
+// dst[i] = float32 LE at src + 4 i, times factor when Scale (the product is
+// formed in double and rounded once to float, as converting, scaling and
+// storing one sample at a time does); returns false when a result is not
+// finite. On x86-64 (SSE2 is part of the baseline) eight samples per step;
+// a float is not finite exactly when its exponent bits are all ones.
 template <bool Scale>
-bool convert(const std::byte* src, double* dst, std::size_t n, double factor) noexcept {
+bool convert(const std::byte* src, Sample* dst, std::size_t n, double factor) noexcept {
   bool finite = true;
   std::size_t i = 0;
   auto one = [&](std::size_t k) {
     float f;
     std::memcpy(&f, src + 4 * k, 4);
-    double v = static_cast<double>(f);
-    if constexpr (Scale) v *= factor;
-    finite = finite && std::isfinite(v);
-    dst[k] = v;
+    if constexpr (Scale) f = static_cast<float>(static_cast<double>(f) * factor);
+    finite = finite && std::isfinite(f);
+    dst[k] = f;
   };
 #if defined(__SSE2__)
   for (; i < n && (reinterpret_cast<std::uintptr_t>(dst + i) & 15) != 0; ++i) one(i);
   const __m128d k = _mm_set1_pd(factor);
-  __m128d bad = _mm_setzero_pd();  // lanes become all-ones once some v - v is NaN
+  const __m128i exponent = _mm_set1_epi32(0x7f800000);
+  __m128i bad = _mm_setzero_si128();  // lanes become all-ones once an exponent is all ones
   for (; i + 8 <= n; i += 8) {
-    const __m128 a = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * i)));
-    const __m128 b = _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * i + 16)));
-    __m128d v0 = _mm_cvtps_pd(a), v1 = _mm_cvtps_pd(_mm_movehl_ps(a, a));
-    __m128d v2 = _mm_cvtps_pd(b), v3 = _mm_cvtps_pd(_mm_movehl_ps(b, b));
+    __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * i));
+    __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 4 * i + 16));
     if constexpr (Scale) {
-      v0 = _mm_mul_pd(v0, k);
-      v1 = _mm_mul_pd(v1, k);
-      v2 = _mm_mul_pd(v2, k);
-      v3 = _mm_mul_pd(v3, k);
+      auto scale = [&](__m128i q) {
+        const __m128 f = _mm_castsi128_ps(q);
+        const __m128 lo = _mm_cvtpd_ps(_mm_mul_pd(_mm_cvtps_pd(f), k));
+        const __m128 hi = _mm_cvtpd_ps(_mm_mul_pd(_mm_cvtps_pd(_mm_movehl_ps(f, f)), k));
+        return _mm_castps_si128(_mm_movelh_ps(lo, hi));
+      };
+      a = scale(a);
+      b = scale(b);
     }
-    const __m128d u0 = _mm_cmpunord_pd(_mm_sub_pd(v0, v0), _mm_sub_pd(v1, v1));
-    const __m128d u1 = _mm_cmpunord_pd(_mm_sub_pd(v2, v2), _mm_sub_pd(v3, v3));
-    bad = _mm_or_pd(bad, _mm_or_pd(u0, u1));
-    _mm_store_pd(dst + i, v0);
-    _mm_store_pd(dst + i + 2, v1);
-    _mm_store_pd(dst + i + 4, v2);
-    _mm_store_pd(dst + i + 6, v3);
+    bad = _mm_or_si128(bad, _mm_cmpeq_epi32(_mm_and_si128(a, exponent), exponent));
+    bad = _mm_or_si128(bad, _mm_cmpeq_epi32(_mm_and_si128(b, exponent), exponent));
+    _mm_store_si128(reinterpret_cast<__m128i*>(dst + i), a);
+    _mm_store_si128(reinterpret_cast<__m128i*>(dst + i + 4), b);
   }
-  finite = finite && _mm_movemask_pd(bad) == 0;
+  finite = finite && _mm_movemask_epi8(bad) == 0;
 #endif
   for (; i < n; ++i) one(i);
   return finite;
 }
 
-bool convert_all(const std::byte* src, double* dst, std::size_t n, double factor) noexcept {
+bool convert_all(const std::byte* src, Sample* dst, std::size_t n, double factor) noexcept {
   return factor != 1.0 ? convert<true>(src, dst, n, factor) : convert<false>(src, dst, n, factor);
 }
 }  // namespace
@@ -164,7 +163,7 @@ void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, H
   m.data = std::move(dest.data);
   if (m.data.capacity() < n) m.data.clear();
   m.data.resize(n);
-  // One pass: float32 -> double, the z unit's factor, and the finiteness
+  // One pass: the float32 samples, the z unit's factor, and the finiteness
   // check; replace_non_finite's own pass is only needed when something is
   // not finite.
   if (!convert_all(bytes.data() + data_start, m.data.data(), n, uz.factor)) {

@@ -188,12 +188,18 @@ HeightMap make_channel(const Object& field, int id, std::string_view name) {
   if (!(std::isfinite(m.yreal) && m.yreal > 0.0)) bad(fmt::format("yreal = {}: must be finite and > 0", m.yreal));
   if (!std::isfinite(m.xoff) || !std::isfinite(m.yoff)) bad("offsets must be finite");
   m.data.resize(nx * ny);
-  std::memcpy(m.data.data(), data->doubles.data(), data->doubles.size());
   if constexpr (std::endian::native == std::endian::big) {
     static_assert(std::endian::native == std::endian::little, "big-endian hosts: byte-swap here");
   }
-  if (uz.factor != 1.0) {
-    for (double& v : m.data) v *= uz.factor;
+  // Gwyddion's doubles, scaled to the base unit and rounded once to float
+  // (a value beyond float's range becomes inf, and the caller's
+  // replace_non_finite takes it like a NaN in the file).
+  const std::byte* src = data->doubles.data();
+  Sample* dst = m.data.data();
+  for (std::size_t i = 0; i < nx * ny; ++i) {
+    double v;
+    std::memcpy(&v, src + 8 * i, 8);
+    dst[i] = static_cast<Sample>(v * uz.factor);
   }
   return m;
 }

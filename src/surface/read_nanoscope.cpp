@@ -225,19 +225,19 @@ SurfaceFile read_nanoscope(std::span<const std::byte> bytes, std::string_view na
     const std::byte* src = bytes.data() + offset;
     // Rows are stored bottom-up: file row i is displayed row yres-1-i.
     for (std::size_t i = 0; i < m.yres; ++i) {
-      double* dst = m.data.data() + (m.yres - 1 - i) * m.xres;
+      Sample* dst = m.data.data() + (m.yres - 1 - i) * m.xres;
       const std::byte* row = src + i * m.xres * bpp;
       if (bpp == 2) {
         for (std::size_t c = 0; c < m.xres; ++c) {
           std::int16_t v;
           std::memcpy(&v, row + 2 * c, 2);
-          dst[c] = static_cast<double>(v) * scale;
+          dst[c] = static_cast<Sample>(static_cast<double>(v) * scale);
         }
       } else {
         for (std::size_t c = 0; c < m.xres; ++c) {
           std::int32_t v;
           std::memcpy(&v, row + 4 * c, 4);
-          dst[c] = static_cast<double>(v) * scale;
+          dst[c] = static_cast<Sample>(static_cast<double>(v) * scale);
         }
       }
     }

@@ -168,7 +168,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
     for (std::size_t c = 0; c < w; ++c) {
       const unsigned char* p = rows[r] + c * bpp;
       const unsigned level = bpp == 2 ? (unsigned{p[0]} << 8 | p[1]) : p[0];
-      m.data[r * w + c] = scale.zmin + static_cast<double>(level) * k;
+      m.data[r * w + c] = static_cast<Sample>(scale.zmin + static_cast<double>(level) * k);
     }
   }
   m.metadata.emplace_back("bit depth", std::to_string(img.bit_depth));

@@ -193,14 +193,14 @@ SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
     for (std::size_t i = 0; i < *ny; ++i) {
       // Stored row i is the top row for SCAN_DIR down, the bottom one for up.
       const std::size_t r = dir == "down" ? i : *ny - 1 - i;
-      double* dst = m.data.data() + r * *nx;
+      Sample* dst = m.data.data() + r * *nx;
       for (std::size_t c = 0; c < *nx; ++c) {
         std::uint32_t bits;
         std::memcpy(&bits, src + 4 * (i * *nx + c), 4);
         if (big_endian) bits = __builtin_bswap32(bits);
         float v;
         std::memcpy(&v, &bits, 4);
-        dst[frames[f].backward ? *nx - 1 - c : c] = static_cast<double>(v) * u.factor;
+        dst[frames[f].backward ? *nx - 1 - c : c] = static_cast<Sample>(static_cast<double>(v) * u.factor);
       }
     }
     replace_non_finite(m, name, kFormat);

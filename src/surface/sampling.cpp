@@ -65,8 +65,8 @@ double height_bilinear(const HeightMap& m, double x, double y) noexcept {
   const std::size_t i1 = m.xres > 1 ? ax.i0 + 1 : 0;
   const std::size_t r0 = m.yres - 1 - ay.i0;               // top-first row of node j0
   const std::size_t r1 = m.yres > 1 ? r0 - 1 : r0;          // row of node j0 + 1 (above)
-  const double* row0 = m.data.data() + r0 * m.xres;
-  const double* row1 = m.data.data() + r1 * m.xres;
+  const Sample* row0 = m.data.data() + r0 * m.xres;
+  const Sample* row1 = m.data.data() + r1 * m.xres;
   const double a = row0[ax.i0] + ax.t * (row0[i1] - row0[ax.i0]);
   const double b = row1[ax.i0] + ax.t * (row1[i1] - row1[ax.i0]);
   return a + ay.t * (b - a);
@@ -79,8 +79,8 @@ SurfaceSample sample_bilinear(const HeightMap& m, double x, double y) noexcept {
   const std::size_t i1 = m.xres > 1 ? ax.i0 + 1 : 0;
   const std::size_t r0 = m.yres - 1 - ay.i0;
   const std::size_t r1 = m.yres > 1 ? r0 - 1 : r0;
-  const double* row0 = m.data.data() + r0 * m.xres;
-  const double* row1 = m.data.data() + r1 * m.xres;
+  const Sample* row0 = m.data.data() + r0 * m.xres;
+  const Sample* row1 = m.data.data() + r1 * m.xres;
   const double z00 = row0[ax.i0], z10 = row0[i1], z01 = row1[ax.i0], z11 = row1[i1];
   const double a = z00 + ax.t * (z10 - z00);
   const double b = z01 + ax.t * (z11 - z01);
@@ -121,7 +121,7 @@ SurfaceSample bicubic(const HeightMap& m, double x, double y, double* second) no
   double z = 0.0, gu = 0.0, gv = 0.0, huu = 0.0, huv = 0.0, hvv = 0.0;
   const auto i0 = static_cast<std::ptrdiff_t>(ax.i0);
   const auto j0 = static_cast<std::ptrdiff_t>(ay.i0);
-  auto add_row = [&](int b, const double v[4]) {
+  auto add_row = [&](int b, const auto* v) {  // v: 4 nodes, float samples or doubles
     double row = 0.0, drow = 0.0, ddrow = 0.0;
     for (int a = 0; a < 4; ++a) {
       row += wx[a] * v[a];
@@ -143,7 +143,7 @@ SurfaceSample bicubic(const HeightMap& m, double x, double y, double* second) no
     // All 16 nodes inside the grid (every cell but the border ones): read the
     // rows directly instead of clamping each node.
     const auto nx = static_cast<std::ptrdiff_t>(m.xres);
-    const double* bottom = m.data.data() + (static_cast<std::ptrdiff_t>(m.yres) - j0) * nx + (i0 - 1);
+    const Sample* bottom = m.data.data() + (static_cast<std::ptrdiff_t>(m.yres) - j0) * nx + (i0 - 1);
     for (int b = 0; b < 4; ++b) add_row(b, bottom - b * nx);
   } else {
     for (int b = 0; b < 4; ++b) {

@@ -52,7 +52,7 @@ HeightMap make_tips(const TipsParams& p) {
       const double u = x - p.pitch * (std::floor(x / p.pitch) + 0.5);
       const double rho = std::hypot(u, v);
       const double z = rho <= rt ? p.height - ra + std::sqrt(ra * ra - rho * rho) : zt - (rho - rt) * cot;
-      m.at(r, c) = std::max(z, 0.0);
+      m.set(r, c, std::max(z, 0.0));
     }
   }
   return m;
@@ -86,7 +86,7 @@ HeightMap make_particles(const ParticlesParams& p) {
       if (std::abs(y - cy) > R) continue;
       for (std::size_t c = c0; c < c1; ++c) {
         const double d2 = (m.x_of_col(c) - cx) * (m.x_of_col(c) - cx) + (y - cy) * (y - cy);
-        if (d2 < R * R) m.at(r, c) = std::max(m.at(r, c), R + std::sqrt(R * R - d2));
+        if (d2 < R * R) m.set(r, c, std::max(double{m.at(r, c)}, R + std::sqrt(R * R - d2)));
       }
     }
   }
@@ -107,7 +107,7 @@ HeightMap make_steps(const StepsParams& p) {
       const double n = (m.x_of_col(c) * ux + m.y_of_row(r) * uy) / p.terrace_width;
       const double e = std::round(n), d = n - e;
       // Continuous across cells: at d = +-1/2 it meets the next terrace.
-      m.at(r, c) = p.step_height * (e - 0.5 + 0.5 * (1.0 + std::tanh(d * k) / norm));
+      m.set(r, c, p.step_height * (e - 0.5 + 0.5 * (1.0 + std::tanh(d * k) / norm)));
     }
   }
   return m;
@@ -118,7 +118,10 @@ HeightMap make_rough(const RoughParams& p) {
   require_positive("rms", p.rms);
   require_positive("correlation_length", p.correlation_length);
   std::mt19937_64 rng(p.seed);
-  for (double& v : m.data) v = gaussian(rng);
+  // Filtered in double (as the samples would be if stored as double), rounded
+  // to float once at the end.
+  std::vector<double> z(m.data.size());
+  for (double& v : z) v = gaussian(rng);
   // Separable periodic Gaussian filter; kernel exp(-2 r^2 / L^2), whose
   // self-convolution gives the exp(-r^2 / L^2) autocorrelation.
   auto kernel = [&](double step, std::size_t n) {
@@ -134,11 +137,11 @@ HeightMap make_rough(const RoughParams& p) {
   const auto kx = kernel(m.dx(), m.xres), ky = kernel(m.dy(), m.yres);
   const auto hx = static_cast<std::ptrdiff_t>(kx.size() / 2), hy = static_cast<std::ptrdiff_t>(ky.size() / 2);
   const auto nx = static_cast<std::ptrdiff_t>(m.xres), ny = static_cast<std::ptrdiff_t>(m.yres);
-  HeightData tmp(m.data.size());
+  std::vector<double> tmp(z.size());
   for (std::ptrdiff_t r = 0; r < ny; ++r) {
     for (std::ptrdiff_t c = 0; c < nx; ++c) {
       double s = 0.0;
-      for (std::ptrdiff_t i = -hx; i <= hx; ++i) s += kx[static_cast<std::size_t>(i + hx)] * m.data[static_cast<std::size_t>(r * nx + ((c + i) % nx + nx) % nx)];
+      for (std::ptrdiff_t i = -hx; i <= hx; ++i) s += kx[static_cast<std::size_t>(i + hx)] * z[static_cast<std::size_t>(r * nx + ((c + i) % nx + nx) % nx)];
       tmp[static_cast<std::size_t>(r * nx + c)] = s;
     }
   }
@@ -146,16 +149,16 @@ HeightMap make_rough(const RoughParams& p) {
     for (std::ptrdiff_t c = 0; c < nx; ++c) {
       double s = 0.0;
       for (std::ptrdiff_t j = -hy; j <= hy; ++j) s += ky[static_cast<std::size_t>(j + hy)] * tmp[static_cast<std::size_t>(((r + j) % ny + ny) % ny * nx + c)];
-      m.data[static_cast<std::size_t>(r * nx + c)] = s;
+      z[static_cast<std::size_t>(r * nx + c)] = s;
     }
   }
   double mean = 0.0;
-  for (double v : m.data) mean += v;
-  mean /= static_cast<double>(m.data.size());
+  for (double v : z) mean += v;
+  mean /= static_cast<double>(z.size());
   double var = 0.0;
-  for (double v : m.data) var += (v - mean) * (v - mean);
-  const double scale = var > 0.0 ? p.rms / std::sqrt(var / static_cast<double>(m.data.size())) : 0.0;
-  for (double& v : m.data) v = (v - mean) * scale;
+  for (double v : z) var += (v - mean) * (v - mean);
+  const double scale = var > 0.0 ? p.rms / std::sqrt(var / static_cast<double>(z.size())) : 0.0;
+  for (std::size_t i = 0; i < z.size(); ++i) m.data[i] = static_cast<Sample>((z[i] - mean) * scale);
   return m;
 }
 

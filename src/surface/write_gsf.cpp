@@ -1,5 +1,6 @@
 #include "telenano/surface/write_gsf.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -40,16 +41,9 @@ std::vector<std::byte> write_gsf(const HeightMap& map) {
   h.resize(padded, '\0');
   std::vector<std::byte> out(padded + map.data.size() * 4);
   std::memcpy(out.data(), h.data(), padded);
-  constexpr double kFloatMax = std::numeric_limits<float>::max();
-  std::byte* dst = out.data() + padded;
-  for (std::size_t i = 0; i < map.data.size(); ++i) {
-    const double v = map.data[i];
-    if (std::isfinite(v) && std::abs(v) > kFloatMax) {
-      throw InvalidParameter(fmt::format("gsf channel data[{}]", i), v, "beyond float32 range");
-    }
-    const auto f = static_cast<float>(v);
-    std::memcpy(dst + 4 * i, &f, 4);
-  }
+  // The samples are float32 already: GSF's data block is their bytes.
+  static_assert(sizeof(Sample) == 4 && std::endian::native == std::endian::little);
+  std::memcpy(out.data() + padded, map.data.data(), map.data.size() * 4);
   return out;
 }
 

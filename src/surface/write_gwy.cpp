@@ -2,6 +2,7 @@
 
 #include <cstring>
 #include <set>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -25,6 +26,16 @@ class Serializer {
     s = s.substr(0, s.find('\0'));
     raw(s.data(), s.size());
     out_.push_back(std::byte{0});
+  }
+  // Samples as GWY's little-endian doubles (every float is exactly a double).
+  void doubles(std::span<const Sample> v) {
+    const std::size_t at = out_.size();
+    out_.resize(at + v.size() * sizeof(double));
+    std::byte* dst = out_.data() + at;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double d = v[i];
+      std::memcpy(dst + sizeof(double) * i, &d, sizeof(double));
+    }
   }
   template <class T>
   void le(T v) {
@@ -92,7 +103,7 @@ std::vector<std::byte> write_gwy(std::span<const HeightMap> channels) {
     s.cstring("data");
     out.push_back(std::byte{'D'});
     s.le(static_cast<std::uint32_t>(m.data.size()));
-    s.raw(m.data.data(), m.data.size() * sizeof(double));
+    s.doubles(m.data);
     s.end_object(field);
     s.comp_s(fmt::format("/{}/data/title", m.id), m.title);
     if (!m.metadata.empty()) {

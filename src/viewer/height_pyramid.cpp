@@ -66,7 +66,7 @@ bool HeightPyramid::update(const surface::HeightMap& map, const deformation::Pix
               static_cast<int>(rows)};
   float* out = levels_.front().texels.data();
   for (int j = r.y; j < r.y + r.h; ++j) {
-    const double* src = map.data.data() + (yres - 1 - static_cast<std::size_t>(j)) * xres;
+    const surface::Sample* src = map.data.data() + (yres - 1 - static_cast<std::size_t>(j)) * xres;
     float* dst = out + static_cast<std::size_t>(j) * xres;
     for (int i = r.x; i < r.x + r.w; ++i) dst[i] = static_cast<float>(src[i] - z_ref_);
   }

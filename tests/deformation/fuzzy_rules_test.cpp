@@ -19,7 +19,7 @@ template <class F>
 surface::HeightMap map_of(F f, std::size_t n = 200) {
   surface::HeightMap m = surface::make_height_map(n, n, 1e-6, 1e-6);
   for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t c = 0; c < n; ++c) m.at(r, c) = f(m.x_of_col(c), m.y_of_row(r));
+    for (std::size_t c = 0; c < n; ++c) m.set(r, c, f(m.x_of_col(c), m.y_of_row(r)));
   return m;
 }
 
@@ -126,7 +126,8 @@ TEST(FuzzyRules, FullGridEvaluationAddsTheRuleOutputToTheScan) {
   apply_rules_full(rough, s, out);
   for (std::size_t r = 0; r < 64; r += 7)
     for (std::size_t c = 0; c < 64; c += 5)
-      EXPECT_EQ(out.at(r, c), rough.at(r, c) + rule_output(s, rough.x_of_col(c), rough.y_of_row(r)));
+      EXPECT_EQ(out.at(r, c), static_cast<double>(static_cast<surface::Sample>(
+                                  rough.at(r, c) + rule_output(s, rough.x_of_col(c), rough.y_of_row(r)))));
 }
 
 }  // namespace

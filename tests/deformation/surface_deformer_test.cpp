@@ -13,6 +13,9 @@
 namespace telenano::deformation {
 namespace {
 
+// v as a float sample stores it: the deformer computes in double, rounds once.
+double stored(double v) { return static_cast<double>(static_cast<surface::Sample>(v)); }
+
 // A rough 256 x 256 scan over 512 nm (2 nm pixels): every test sees a
 // non-trivial scan, so "restored" cannot pass by writing zeros.
 surface::HeightMap rough_scan() {
@@ -44,7 +47,7 @@ TEST(SurfaceDeformer, ContactPixelIsScanMinusD0) {
   SurfaceDeformer d(rough_scan(), {});
   const TipContact c = at_pixel(d.scan(), 100, 37);
   d.touch(c);
-  EXPECT_EQ(d.deformed().at(100, 37), d.scan().at(100, 37) - 2e-9);
+  EXPECT_EQ(d.deformed().at(100, 37), stored(d.scan().at(100, 37) - 2e-9));
   EXPECT_EQ(d.spread_per_contact_radius(), kSpreadPerContactRadius);
 }
 
@@ -115,21 +118,21 @@ TEST(SurfaceDeformer, PlasticMarksStayAndDoNotDeepenOnRepeat) {
   const DeformationUpdate ub = d.touch(b);
   EXPECT_TRUE(ub.restored.empty());
   d.release();
-  EXPECT_EQ(d.deformed().at(60, 60), d.scan().at(60, 60) - 2e-9);
-  EXPECT_EQ(d.deformed().at(180, 190), d.scan().at(180, 190) - 2e-9);
+  EXPECT_EQ(d.deformed().at(60, 60), stored(d.scan().at(60, 60) - 2e-9));
+  EXPECT_EQ(d.deformed().at(180, 190), stored(d.scan().at(180, 190) - 2e-9));
   const surface::HeightMap marked = d.deformed();
   d.touch(a);  // same place, same depth: min() leaves it as it was
   EXPECT_EQ(d.deformed().data, marked.data);
   // A scratch: overlapping dents merge to the deeper of the two.
   const DeformationUpdate us = d.touch({a.x0 + 3e-9, a.y0, 1e-9, 5e-9});
-  EXPECT_EQ(d.deformed().at(60, 60), d.scan().at(60, 60) - 2e-9);
+  EXPECT_EQ(d.deformed().at(60, 60), stored(d.scan().at(60, 60) - 2e-9));
   const surface::HeightMap& z = d.deformed();
   int deeper_new = 0;
   ASSERT_LT(us.written.col0 + us.written.cols, 80u);
   for (std::size_t col = us.written.col0; col < us.written.col0 + us.written.cols; ++col) {
     const double fresh = z.at(60, col) == marked.at(60, col) ? 0.0 : 1.0;
     const double expect = std::min(marked.at(60, col),
-                                   d.scan().at(60, col) + rule_output(d.rules(), z.x_of_col(col), z.y_of_row(60)));
+                                   stored(d.scan().at(60, col) + rule_output(d.rules(), z.x_of_col(col), z.y_of_row(60))));
     EXPECT_EQ(z.at(60, col), expect) << col;
     deeper_new += static_cast<int>(fresh);
   }

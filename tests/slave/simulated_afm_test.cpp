@@ -375,7 +375,7 @@ TEST(SimulatedAfm, NoiseStatisticsAndNoAllocation) {
 TEST(SimulatedAfm, ForceFollowsASwappedSurface) {
   const surface::HeightMap a = flat();
   surface::HeightMap b = flat();
-  for (auto& v : b.data) v = -1e-9;  // the surface sank by 1 nm (a dent)
+  for (auto& v : b.data) v = -1e-9f;  // the surface sank by 1 nm (a dent)
   SimulatedAfmParameters p = quiet();
   p.stage.coarse.position = Vec3(0.5e-6, 0.5e-6, 0.0);
   SimulatedAfm afm(p, a);

@@ -12,35 +12,38 @@ namespace {
 
 HeightMap flat(double z) {
   HeightMap m = make_height_map(64, 64, 1e-6, 1e-6);
-  for (double& v : m.data) v = z;
+  for (Sample& v : m.data) v = static_cast<Sample>(z);
   return m;
 }
 
 TEST(ClosestPoint, FlatSurfaceGivesTheFootAndSignedSeparation) {
   const HeightMap m = flat(1e-8);
+  const double z = m.at(0, 0);  // 1e-8 as the float sample holds it
   const ClosestPoint above = closest_point_to_sphere(m, Vec3(4e-7, 5e-7, 6e-8), 2e-8);
   EXPECT_NEAR(above.q_S.x(), 4e-7, 1e-15);
-  EXPECT_NEAR(above.q_S.z(), 1e-8, 1e-20);
-  EXPECT_NEAR(above.distance, 5e-8, 1e-18);
-  EXPECT_NEAR(above.separation, 3e-8, 1e-18);
+  EXPECT_NEAR(above.q_S.z(), z, 1e-20);
+  EXPECT_NEAR(above.distance, 6e-8 - z, 1e-18);
+  EXPECT_NEAR(above.separation, 6e-8 - z - 2e-8, 1e-18);
   EXPECT_NEAR(above.normal_S.z(), 1.0, 1e-15);
   const ClosestPoint inside = closest_point_to_sphere(m, Vec3(4e-7, 5e-7, 5e-9), 2e-8);
-  EXPECT_NEAR(inside.separation, -5e-9 - 2e-8, 1e-18);  // centre below the surface
+  EXPECT_NEAR(inside.separation, 5e-9 - z - 2e-8, 1e-18);  // centre below the surface
 }
 
 TEST(ClosestPoint, TiltedPlaneMatchesTheAnalyticFoot) {
   // z = 0.5 x: the foot of p on the plane is p - ((n.p) ) n.
   HeightMap m = make_height_map(128, 128, 1e-6, 1e-6);
   for (std::size_t r = 0; r < m.yres; ++r)
-    for (std::size_t c = 0; c < m.xres; ++c) m.at(r, c) = 0.5 * m.x_of_col(c);
+    for (std::size_t c = 0; c < m.xres; ++c) m.set(r, c, 0.5 * m.x_of_col(c));
   const Vec3 p(5e-7, 5e-7, 4e-7);
   const Vec3 n = Vec3(-0.5, 0.0, 1.0).normalized();
   const double d = n.dot(p);
   const ClosestPoint cp = closest_point_to_sphere(m, p, 1e-8);
   EXPECT_TRUE(cp.converged);
-  EXPECT_NEAR(cp.distance, d, 1e-12 * d + 1e-15);
+  // The float samples hold the plane to half an ulp: 2^-25 * 5e-7 m = 1.5e-14 m
+  // in height, and over the 7.8 nm pixels up to ~4e-6 in slope.
+  EXPECT_NEAR(cp.distance, d, 3e-14);
   EXPECT_NEAR((cp.q_S - (p - d * n)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR((cp.normal_S - n).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((cp.normal_S - n).norm(), 0.0, 4e-6);
 }
 
 TEST(ClosestPoint, FindsTheTipApexBesideTheSphere) {

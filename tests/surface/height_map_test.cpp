@@ -59,7 +59,7 @@ TEST(HeightMap, ChannelLookup) {
 
 TEST(HeightMap, NonFiniteValuesAreReplacedByTheMean) {
   HeightMap m = make_height_map(4, 1, 1.0, 1.0);
-  m.data = {1.0, std::numeric_limits<double>::quiet_NaN(), 3.0, std::numeric_limits<double>::infinity()};
+  m.data = {1.0f, std::numeric_limits<float>::quiet_NaN(), 3.0f, std::numeric_limits<float>::infinity()};
   EXPECT_EQ(replace_non_finite(m, "f", "x"), 2u);
   EXPECT_EQ(m.data[1], 2.0);
   EXPECT_EQ(m.data[3], 2.0);

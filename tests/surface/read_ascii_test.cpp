@@ -30,7 +30,7 @@ TEST(ReadAscii, HeaderGivesTitleSizesAndUnits) {
   EXPECT_EQ(m.title, "Height");
   EXPECT_DOUBLE_EQ(m.xreal, 2e-6);
   EXPECT_DOUBLE_EQ(m.yreal, 1e-6);
-  EXPECT_DOUBLE_EQ(m.at(1, 2), 6e-9);
+  EXPECT_FLOAT_EQ(static_cast<float>(m.at(1, 2)), 6e-9f);  // float samples
   EXPECT_EQ(m.xres, 3u);
 }
 

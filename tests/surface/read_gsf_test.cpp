@@ -43,7 +43,7 @@ TEST(ReadGsf, HeaderFieldsUnitsAndDefaults) {
   const HeightMap& m = f.channels[0];
   EXPECT_DOUBLE_EQ(m.xreal, 4e-9);
   EXPECT_DOUBLE_EQ(m.yreal, 1e-9);  // default 1, in nm
-  EXPECT_DOUBLE_EQ(m.data[0], 1.5e-9);
+  EXPECT_FLOAT_EQ(m.data[0], 1.5e-9f);  // float samples: 1.5 nm to float precision
   EXPECT_EQ(m.title, "T");
   ASSERT_EQ(m.metadata.size(), 1u);
   EXPECT_EQ(m.metadata[0].first, "Colour");
@@ -100,15 +100,14 @@ std::vector<std::uint32_t> random_finite_bits(std::size_t n, unsigned seed) {
   return v;
 }
 
-// What the reader must give, computed the plain way: double(f) * factor,
+// What the reader must give, computed the plain way: float(double(f) * factor),
 // then replace_non_finite.
 HeightMap reference(std::size_t xres, std::size_t yres, const std::vector<std::uint32_t>& bits, double factor) {
   HeightMap m = make_height_map(xres, yres, 1.0, 1.0);
   for (std::size_t i = 0; i < bits.size(); ++i) {
     float f;
     std::memcpy(&f, &bits[i], 4);
-    m.data[i] = static_cast<double>(f);
-    if (factor != 1.0) m.data[i] *= factor;
+    m.data[i] = factor != 1.0 ? static_cast<float>(static_cast<double>(f) * factor) : f;
   }
   replace_non_finite(m, "ref.gsf", "gsf");
   return m;
@@ -118,13 +117,13 @@ void expect_bit_identical(const HeightData& got, const HeightData& want) {
   ASSERT_EQ(got.size(), want.size());
   std::size_t first_diff = got.size();
   for (std::size_t i = 0; i < got.size() && first_diff == got.size(); ++i) {
-    if (std::memcmp(&got[i], &want[i], sizeof(double)) != 0) first_diff = i;
+    if (std::memcmp(&got[i], &want[i], sizeof(Sample)) != 0) first_diff = i;
   }
   EXPECT_EQ(first_diff, got.size()) << "first differing sample " << first_diff;
 }
 
 // The vectorised pass against the plain loop: sizes below and above one
-// vector step, and 1024 x 1031 (a map of > 8 MiB of doubles in the
+// vector step, and 1024 x 1031 (a map of > 4 MiB of samples in the
 // huge-page-aligned storage, not a multiple of the vector width).
 TEST(ReadGsf, ConversionIsBitIdenticalToThePlainLoop) {
   for (const auto& [xres, yres] : {std::pair<std::size_t, std::size_t>{1, 1}, {7, 3}, {33, 17}, {1024, 1031}}) {
@@ -162,7 +161,7 @@ TEST(ReadGsf, ReadingIntoAMapReusesItsStorageAndGivesTheSameMap) {
   HeightMap m = make_height_map(2048, 1024, 1.0, 1.0);  // larger: its storage is kept
   m.title = "old";
   m.metadata.emplace_back("old", "1");
-  const double* storage = m.data.data();
+  const Sample* storage = m.data.data();
   read_gsf_into(bytes, "a.gsf", m);
   EXPECT_EQ(m.data.data(), storage);
   expect_bit_identical(m.data, fresh.data);

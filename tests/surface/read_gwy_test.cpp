@@ -1,5 +1,7 @@
 #include "telenano/surface/read_gwy.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 
 #include <gtest/gtest.h>
@@ -73,6 +75,32 @@ TEST(ReadGwy, WrongSizesAndAbsurdDimensionsAreRefused) {
   const std::int32_t four = 4;  // data no longer xres*yres
   std::memcpy(&*(pos + 6), &four, 4);
   EXPECT_THROW(read_gwy(bytes, "wrong.gwy"), FormatError);
+}
+
+// Gwyddion's doubles become float samples: a value beyond float's range would
+// be inf, and is replaced by the mean like a NaN, and counted.
+TEST(ReadGwy, DoublesBeyondFloatRangeAndNaNsAreReplacedByTheMean) {
+  HeightMap m = make_height_map(2, 2, 1e-6, 1e-6);
+  m.data = {1.25f, 2.5f, 3.75f, 0.5f};
+  auto bytes = write_gwy(std::span(&m, 1));
+  auto put = [&](double old_value, double new_value) {
+    std::byte pattern[8];
+    std::memcpy(pattern, &old_value, 8);
+    const auto at = std::search(bytes.begin(), bytes.end(), pattern, pattern + 8);
+    ASSERT_NE(at, bytes.end());
+    std::memcpy(&*at, &new_value, 8);
+  };
+  put(2.5, 1e39);
+  put(0.5, std::nan(""));
+  const HeightMap r = read_gwy(bytes, "wide.gwy").channels[0];
+  const double mean = (1.25 + 3.75) / 2;
+  EXPECT_EQ(r.data[0], 1.25f);
+  EXPECT_EQ(r.data[1], static_cast<float>(mean));
+  EXPECT_EQ(r.data[2], 3.75f);
+  EXPECT_EQ(r.data[3], static_cast<float>(mean));
+  ASSERT_FALSE(r.metadata.empty());
+  EXPECT_EQ(r.metadata.back().first, "telenano:non_finite_replaced");
+  EXPECT_EQ(r.metadata.back().second, "2");
 }
 
 TEST(ReadGwy, GarbageAndOldFormatAreRefused) {

@@ -37,8 +37,9 @@ TEST(ReadNanoscope, BottomUpRowsAndSoftScaleInt16) {
   const auto bytes = test::nanoscope_file(2, 2, 2, {1, 2, 3, 4}, 2.5, 10.0);
   const HeightMap m = read_nanoscope(bytes, "mem.000").channels[0];
   const double lsb = 2.5 / 65536.0 * 10.0 * 1e-9;
-  EXPECT_DOUBLE_EQ(m.at(0, 0), 3 * lsb);
-  EXPECT_DOUBLE_EQ(m.at(1, 1), 2 * lsb);
+  // Float samples: the product rounded once to float.
+  EXPECT_EQ(m.at(0, 0), static_cast<double>(static_cast<float>(3 * lsb)));
+  EXPECT_EQ(m.at(1, 1), static_cast<double>(static_cast<float>(2 * lsb)));
   EXPECT_DOUBLE_EQ(m.xreal, 500e-9);
   EXPECT_DOUBLE_EQ(m.yreal, 250e-9);
   EXPECT_EQ(m.title, "Height");
@@ -48,8 +49,9 @@ TEST(ReadNanoscope, Int32DataOfVersion92AndLater) {
   const auto bytes = test::nanoscope_file(2, 1, 4, {-2000000000, 1 << 30}, 24.576, 70.0);
   const HeightMap m = read_nanoscope(bytes, "mem.spm").channels[0];
   const double lsb = 24.576 / 4294967296.0 * 70.0 * 1e-9;
-  EXPECT_NEAR(m.at(0, 0), -2000000000.0 * lsb, 1e-15 * 2000000000.0 * lsb);
-  EXPECT_NEAR(m.at(0, 1), 1073741824.0 * lsb, 1e-15 * 1073741824.0 * lsb);
+  // 32-bit counts held by a float's 24-bit mantissa: half an ulp, 2^-24 relative.
+  EXPECT_NEAR(m.at(0, 0), -2000000000.0 * lsb, 0x1p-24 * 2000000000.0 * lsb);
+  EXPECT_NEAR(m.at(0, 1), 1073741824.0 * lsb, 0x1p-24 * 1073741824.0 * lsb);
 }
 
 TEST(ReadNanoscope, EveryTruncationIsRefused) {

@@ -17,7 +17,7 @@ HeightMap bilinear_field() {
   for (std::size_t r = 0; r < m.yres; ++r)
     for (std::size_t c = 0; c < m.xres; ++c) {
       const double x = m.x_of_col(c), y = m.y_of_row(r);
-      m.at(r, c) = 2 + 3 * x - 5 * y + x * y;
+      m.set(r, c, 2 + 3 * x - 5 * y + x * y);
     }
   return m;
 }
@@ -37,9 +37,11 @@ TEST(Sampling, BilinearIsExactOnBilinearFieldsAndOrientsY) {
 }
 
 TEST(Sampling, BicubicIsExactOnQuadratics) {
-  HeightMap m = make_height_map(10, 10, 1.0, 1.0);
-  for (std::size_t r = 0; r < 10; ++r)
-    for (std::size_t c = 0; c < 10; ++c) m.at(r, c) = std::pow(m.x_of_col(c), 2) + 2 * m.y_of_row(r);
+  // 1/8 pixels: every node value is a short binary fraction, exact in a float
+  // sample, so what is tested is the interpolation alone.
+  HeightMap m = make_height_map(8, 8, 1.0, 1.0);
+  for (std::size_t r = 0; r < 8; ++r)
+    for (std::size_t c = 0; c < 8; ++c) m.set(r, c, std::pow(m.x_of_col(c), 2) + 2 * m.y_of_row(r));
   // Inside, away from the clamped border nodes.
   const SurfaceSample s = sample_bicubic(m, 0.437, 0.61);
   EXPECT_NEAR(s.z, 0.437 * 0.437 + 2 * 0.61, 1e-12);
@@ -53,7 +55,7 @@ TEST(Sampling, BicubicIsExactOnQuadratics) {
 TEST(Sampling, BicubicMatchesCatmullRomEverywhere) {
   HeightMap m = make_height_map(11, 7, 1.1, 0.7);
   for (std::size_t r = 0; r < m.yres; ++r)
-    for (std::size_t c = 0; c < m.xres; ++c) m.at(r, c) = std::sin(3.1 * static_cast<double>(r * 7 + c * 13));
+    for (std::size_t c = 0; c < m.xres; ++c) m.set(r, c, std::sin(3.1 * static_cast<double>(r * 7 + c * 13)));
   auto weights = [](double t, double w[4]) {
     w[0] = 0.5 * (-t * t * t + 2 * t * t - t);
     w[1] = 0.5 * (3 * t * t * t - 5 * t * t + 2);
@@ -89,11 +91,11 @@ TEST(Sampling, BicubicMatchesCatmullRomEverywhere) {
 // to differences of the gradient inside a cell of a rough field; the
 // first-order part and height_bicubic bit for bit sample_bicubic's.
 TEST(Sampling, BicubicCurvatureIsTheDerivativeOfTheGradient) {
-  HeightMap q = make_height_map(10, 10, 1.0, 1.0);
-  for (std::size_t r = 0; r < 10; ++r)
-    for (std::size_t c = 0; c < 10; ++c) {
+  HeightMap q = make_height_map(8, 8, 1.0, 1.0);  // node values exact in float, as above
+  for (std::size_t r = 0; r < 8; ++r)
+    for (std::size_t c = 0; c < 8; ++c) {
       const double x = q.x_of_col(c), y = q.y_of_row(r);
-      q.at(r, c) = x * x + 3 * x * y - 0.5 * y * y + 2 * y;
+      q.set(r, c, x * x + 3 * x * y - 0.5 * y * y + 2 * y);
     }
   const SurfaceCurvatureSample cq = sample_bicubic_curvature(q, 0.437, 0.61);
   EXPECT_NEAR(cq.d2z_dx2, 2.0, 1e-9);
@@ -101,7 +103,7 @@ TEST(Sampling, BicubicCurvatureIsTheDerivativeOfTheGradient) {
   EXPECT_NEAR(cq.d2z_dy2, -1.0, 1e-9);
   HeightMap m = make_height_map(11, 7, 1.1, 0.7);
   for (std::size_t r = 0; r < m.yres; ++r)
-    for (std::size_t c = 0; c < m.xres; ++c) m.at(r, c) = std::sin(3.1 * static_cast<double>(r * 7 + c * 13));
+    for (std::size_t c = 0; c < m.xres; ++c) m.set(r, c, std::sin(3.1 * static_cast<double>(r * 7 + c * 13)));
   for (double x = 0.013; x < 1.1; x += 0.0537)
     for (double y = 0.011; y < 0.7; y += 0.0419) {
       const SurfaceCurvatureSample c = sample_bicubic_curvature(m, x, y);

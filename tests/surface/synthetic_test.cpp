@@ -39,7 +39,9 @@ TEST(Synthetic, RoughHasTheRmsAndIsSeeded) {
     mean += v;
   }
   EXPECT_NEAR(std::sqrt(s2 / static_cast<double>(a.data.size())), 1e-9, 1e-15);
-  EXPECT_NEAR(mean / static_cast<double>(a.data.size()), 0.0, 1e-20);
+  // Zero mean in double; rounding each sample to float (< 6e-17 m for |z| < 2 nm)
+  // leaves a mean far below 1e-18 m.
+  EXPECT_NEAR(mean / static_cast<double>(a.data.size()), 0.0, 1e-18);
   const HeightMap b = make_rough({.seed = 3}), c = make_rough({.seed = 4});
   EXPECT_TRUE(std::equal(a.data.begin(), a.data.end(), b.data.begin()));
   EXPECT_FALSE(std::equal(a.data.begin(), a.data.end(), c.data.begin()));

@@ -1,5 +1,7 @@
 #include "telenano/surface/write_gsf.hpp"
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "telenano/core/error.hpp"
@@ -9,9 +11,8 @@
 namespace telenano::surface {
 namespace {
 
-TEST(WriteGsf, RoundTripIsExactForFloat32Values) {
+TEST(WriteGsf, RoundTripIsExact) {
   HeightMap m = make_steps({});
-  for (double& v : m.data) v = static_cast<double>(static_cast<float>(v));
   m.title = std::string("steps");
   m.xoff = 1.0 / 3.0 * 1e-6;
   m.metadata = {{"Bad=key", "line\nbreak"}};
@@ -26,16 +27,11 @@ TEST(WriteGsf, RoundTripIsExactForFloat32Values) {
   EXPECT_EQ(r.metadata[0].second, "line break");
 }
 
-TEST(WriteGsf, DoublesRoundTripToFloat32Precision) {
+TEST(WriteGsf, ARoughSurfaceRoundTripsBitForBit) {
   const HeightMap m = make_rough({});
   const HeightMap r = read_gsf(write_gsf(m), "mem.gsf").channels[0];
-  for (std::size_t i = 0; i < m.data.size(); ++i) ASSERT_NEAR(r.data[i], m.data[i], 6e-8 * std::abs(m.data[i]));
-}
-
-TEST(WriteGsf, RefusesValuesBeyondFloat32) {
-  HeightMap m = make_height_map(1, 1, 1.0, 1.0);
-  m.data[0] = 1e300;
-  EXPECT_THROW(write_gsf(m), InvalidParameter);
+  ASSERT_EQ(r.data.size(), m.data.size());
+  EXPECT_EQ(std::memcmp(r.data.data(), m.data.data(), m.data.size() * sizeof(Sample)), 0);
 }
 
 }  // namespace

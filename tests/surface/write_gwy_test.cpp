@@ -22,7 +22,7 @@ TEST(WriteGwy, RoundTripIsExact) {
   HeightMap b = make_height_map(7, 3, 7e-9, 3e-9);
   b.z_unit = std::string("A");
   b.id = 0;
-  for (std::size_t i = 0; i < b.data.size(); ++i) b.data[i] = std::nextafter(1e-10 * static_cast<double>(i), 1.0);
+  for (std::size_t i = 0; i < b.data.size(); ++i) b.data[i] = std::nextafter(static_cast<float>(1e-10 * static_cast<double>(i)), 1.0f);
   const std::vector<HeightMap> in{a, b};
   const SurfaceFile out = read_gwy(write_gwy(in), "mem.gwy");
   ASSERT_EQ(out.channels.size(), 2u);

@@ -10,9 +10,12 @@
 namespace telenano::viewer {
 namespace {
 
+// Ramp step [m]: ~0.93 nm, a power of two so that every sample is exact in float.
+constexpr double kStep = 0x1p-30;
+
 surface::HeightMap ramp(std::size_t xres, std::size_t yres, double xreal, double yreal) {
   surface::HeightMap m = surface::make_height_map(xres, yres, xreal, yreal);
-  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = 1e-9 * static_cast<double>(i);
+  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<surface::Sample>(kStep * static_cast<double>(i));
   return m;
 }
 
@@ -22,8 +25,8 @@ TEST(DisplayFrame, MapsTheScanCentreToTheOriginAndTheLongerSideToOne) {
   EXPECT_DOUBLE_EQ(f.length, 10e-6);
   EXPECT_DOUBLE_EQ(f.half_x(), 0.5);
   EXPECT_DOUBLE_EQ(f.half_y(), 0.25);
-  EXPECT_DOUBLE_EQ(f.z_ref, 3.5e-9);  // middle of 0 .. 7 nm
-  const Vec3 c = f.to_G({5e-6, 2.5e-6, 3.5e-9});
+  EXPECT_DOUBLE_EQ(f.z_ref, 3.5 * kStep);  // middle of 0 .. 7 steps
+  const Vec3 c = f.to_G({5e-6, 2.5e-6, 3.5 * kStep});
   EXPECT_NEAR(c.norm(), 0.0, 1e-15);
   const Vec3 corner = f.to_G({0.0, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(corner.x(), -0.5);
@@ -33,9 +36,9 @@ TEST(DisplayFrame, MapsTheScanCentreToTheOriginAndTheLongerSideToOne) {
 }
 
 TEST(DisplayFrame, AutomaticExaggerationShowsTheReliefAsAQuarterOfTheScan) {
-  const surface::HeightMap m = ramp(4, 4, 1e-6, 1e-6);  // 15 nm relief on 1 um
+  const surface::HeightMap m = ramp(4, 4, 1e-6, 1e-6);  // 15 steps (14 nm) of relief on 1 um
   const DisplayFrame f = make_display_frame(m);
-  const double top = f.to_G({0.0, 0.0, 15e-9}).z(), bottom = f.to_G({0.0, 0.0, 0.0}).z();
+  const double top = f.to_G({0.0, 0.0, 15 * kStep}).z(), bottom = f.to_G({0.0, 0.0, 0.0}).z();
   EXPECT_NEAR(top - bottom, kAutoRelief, 1e-12);
   const DisplayFrame g = make_display_frame(m, 2.0);
   EXPECT_DOUBLE_EQ(g.exaggeration, 2.0);
@@ -59,7 +62,7 @@ TEST(DisplayFrame, EmptyConstantOrNonFiniteMapsAreRejectedByName) {
   EXPECT_NE(displayable_error(flat).find("constant"), std::string::npos) << displayable_error(flat);
 
   surface::HeightMap holes = ramp(8, 4, 1e-6, 1e-6);
-  holes.at(2, 5) = std::nan("");
+  holes.set(2, 5, std::nan(""));
   const std::string why = displayable_error(holes);
   EXPECT_NE(why.find("surface.data"), std::string::npos) << why;
   EXPECT_NE(why.find("row 2, column 5"), std::string::npos) << why;

@@ -12,7 +12,7 @@ surface::HeightMap pattern(std::size_t xres, std::size_t yres) {
   surface::HeightMap m = surface::make_height_map(xres, yres, 1e-6, 1e-6 * static_cast<double>(yres) / static_cast<double>(xres));
   for (std::size_t r = 0; r < yres; ++r)
     for (std::size_t c = 0; c < xres; ++c)
-      m.at(r, c) = 1e-9 * (std::sin(0.3 * static_cast<double>(c)) + 0.01 * static_cast<double>(r));
+      m.set(r, c, 1e-9 * (std::sin(0.3 * static_cast<double>(c)) + 0.01 * static_cast<double>(r)));
   return m;
 }
 
@@ -58,7 +58,7 @@ TEST(HeightPyramid, APatchUpdateEqualsARebuildAndTouchesOnlyItsFootprint) {
 
   const deformation::PixelRect rect{101, 37, 29, 41};  // rows 101..129 from the top, columns 37..77
   for (std::size_t r = rect.row0; r < rect.row0 + rect.rows; ++r)
-    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.at(r, c) -= 3e-9;
+    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.set(r, c, m.at(r, c) - 3e-9);
   LevelRects dirty{};
   ASSERT_TRUE(p.update(m, rect, dirty));
   EXPECT_EQ(dirty[0].x, 37);

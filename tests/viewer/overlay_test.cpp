@@ -17,7 +17,7 @@ namespace {
 surface::HeightMap slope() {
   surface::HeightMap m = surface::make_height_map(32, 32, 2e-6, 2e-6);
   for (std::size_t r = 0; r < 32; ++r)
-    for (std::size_t c = 0; c < 32; ++c) m.at(r, c) = 1e-9 * static_cast<double>(c);
+    for (std::size_t c = 0; c < 32; ++c) m.set(r, c, 1e-9 * static_cast<double>(c));
   return m;
 }
 

@@ -21,7 +21,7 @@ surface::HeightMap test_map(std::size_t xres, std::size_t yres) {
   surface::HeightMap m = surface::make_height_map(xres, yres, 1.5e-6, 1.5e-6 * static_cast<double>(yres) / static_cast<double>(xres));
   for (std::size_t r = 0; r < yres; ++r)
     for (std::size_t c = 0; c < xres; ++c)
-      m.at(r, c) = 1e-9 * std::fmod(3.7 * static_cast<double>(c) + 5.3 * static_cast<double>(r) + 0.9 * static_cast<double>(r * c), 10.0);
+      m.set(r, c, 1e-9 * std::fmod(3.7 * static_cast<double>(c) + 5.3 * static_cast<double>(r) + 0.9 * static_cast<double>(r * c), 10.0));
   return m;
 }
 
@@ -172,7 +172,7 @@ TEST(Renderer, APatchUploadChangesOnlyThePatch) {
   const deformation::PixelRect rect{5, 9, 4, 6};  // rows 5..8 from the top, columns 9..14
   const double z_patch = m.z_range().first + 0.25 * (m.z_range().second - m.z_range().first);
   for (std::size_t r = rect.row0; r < rect.row0 + rect.rows; ++r)
-    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.at(r, c) = z_patch;
+    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.set(r, c, z_patch);
   ASSERT_TRUE(f.renderer.update_patch(m, rect));
   const RgbaImage after = f.draw(s);
 
@@ -234,7 +234,7 @@ TEST(Renderer, AThreeDPatchUploadChangesOnlyThePatchsNeighbourhood) {
   const RgbaImage before = f.draw(s);
   const deformation::PixelRect rect{12, 20, 5, 5};
   for (std::size_t r = rect.row0; r < rect.row0 + rect.rows; ++r)
-    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.at(r, c) -= 4e-9;
+    for (std::size_t c = rect.col0; c < rect.col0 + rect.cols; ++c) m.set(r, c, m.at(r, c) - 4e-9);
   ASSERT_TRUE(f.renderer.update_patch(m, rect));
   const RgbaImage after = f.draw(s);
   // Screen box of the patch grown by two scan pixels (normals reach one
@@ -273,7 +273,7 @@ TEST(Renderer, BadSurfacesAreRejectedAndMismatchedPatchesIgnored) {
     EXPECT_NE(std::string(e.what()).find("constant"), std::string::npos) << e.what();
   }
   surface::HeightMap holes = test_map(16, 16);
-  holes.at(3, 4) = std::nan("");
+  holes.set(3, 4, std::nan(""));
   EXPECT_THROW(r.set_surface(holes), InvalidParameter);
   EXPECT_FALSE(r.has_surface());
   r.set_surface(test_map(16, 16));

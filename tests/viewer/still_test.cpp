@@ -48,12 +48,12 @@ TEST(Still, BadInputFailsBeforeAnyDrawing) {
     EXPECT_NE(std::string(e.what()).find("constant"), std::string::npos) << e.what();
   }
   surface::HeightMap ok = surface::make_height_map(8, 8, 1e-6, 1e-6);
-  ok.at(0, 0) = 1e-9;
+  ok.set(0, 0, 1e-9);
   StillOptions o;
   o.width = 4;
   EXPECT_THROW(render_still(ok, Scene{}, o), InvalidParameter);
   surface::HeightMap holes = ok;
-  holes.at(1, 1) = std::nan("");
+  holes.set(1, 1, std::nan(""));
   EXPECT_THROW(render_still(holes, Scene{}), InvalidParameter);
 }
 

@@ -55,7 +55,7 @@ TEST(SurfaceSource, ErrorsNameTheFileTheChannelOrTheData) {
 
 TEST(SurfaceSource, ReportsTheSamplesTheReaderReplaced) {
   surface::HeightMap m = surface::make_height_map(8, 8, 1e-6, 1e-6);
-  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = 1e-10 * static_cast<double>(i);
+  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<surface::Sample>(1e-10 * static_cast<double>(i));
   m.data[9] = std::nan("");
   const auto file = temp("holes.gsf");
   surface::write_gsf_file(file, m);

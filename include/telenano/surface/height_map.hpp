@@ -12,49 +12,30 @@
 #pragma once
 
 #include <cstddef>
-#include <memory>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "telenano/surface/sample_storage.hpp"
+
 namespace telenano::surface {
 
-namespace detail {
-// Storage of large maps: blocks of >= 4 MiB are 2 MiB-aligned and advised
-// for transparent huge pages, which makes first-touch page faults 512 times
-// fewer when a reader fills a fresh 128 MiB map and keeps random sampling
-// off the TLB-miss path. Implemented in height_map.cpp.
-void* allocate_samples(std::size_t bytes);
-void free_samples(void* p, std::size_t bytes) noexcept;
-
-// An allocator that also leaves doubles uninitialised on resize: a reader
-// fills every sample anyway, and zeroing 128 MiB first would cost a pass.
-template <class T>
-struct SampleAllocator {
-  using value_type = T;
-  SampleAllocator() noexcept = default;
-  template <class U>
-  SampleAllocator(const SampleAllocator<U>&) noexcept {}
-  T* allocate(std::size_t n) { return static_cast<T*>(allocate_samples(n * sizeof(T))); }
-  void deallocate(T* p, std::size_t n) noexcept { free_samples(p, n * sizeof(T)); }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    if constexpr (sizeof...(Args) == 0) {
-      ::new (static_cast<void*>(p)) U;
-    } else {
-      ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-    }
-  }
-  template <class U>
-  bool operator==(const SampleAllocator<U>&) const noexcept { return true; }
-};
-}  // namespace detail
+// One sample [z_unit]. float32, as AFM controllers and Gwyddion's .gsf store
+// them: its 24-bit mantissa resolves 0.06 pm on a 1 um relief, far below any
+// AFM's noise, and it halves the memory and bandwidth of a 4096 x 4096 scan
+// (64 MiB) for the readers, the haptic loop's samples and the renderer.
+// Arithmetic on samples is done in double; only storage is float.
+using Sample = float;
+// IEEE-754 binary32: a double beyond its range rounds to +-inf on storing,
+// which the readers then treat like a NaN in the file.
+static_assert(std::numeric_limits<Sample>::is_iec559);
 
 // The samples of a channel, top row first, row-major.
-using HeightData = std::vector<double, detail::SampleAllocator<double>>;
+using HeightData = std::vector<Sample, detail::SampleAllocator<Sample>>;
 
-// Largest pixel count a reader accepts (2^28 samples = 2 GiB of doubles):
+// Largest pixel count a reader accepts (2^28 samples = 1 GiB of float32):
 // above it a header is taken as damaged rather than allocated.
 inline constexpr std::size_t kMaxPixels = std::size_t{1} << 28;
 
@@ -80,7 +61,9 @@ struct HeightMap {
 
   // Value at row r (from the top), column c [z_unit]; no bounds check. Real-time safe.
   double at(std::size_t r, std::size_t c) const noexcept { return data[r * xres + c]; }
-  double& at(std::size_t r, std::size_t c) noexcept { return data[r * xres + c]; }
+  Sample& at(std::size_t r, std::size_t c) noexcept { return data[r * xres + c]; }
+  // Stores v [z_unit] at row r, column c, rounded to the nearest float. Real-time safe.
+  void set(std::size_t r, std::size_t c, double v) noexcept { data[r * xres + c] = static_cast<Sample>(v); }
 
   // Centre of column c / row r in frame S [xy_unit]. Real-time safe.
   double x_of_col(std::size_t c) const noexcept { return (static_cast<double>(c) + 0.5) * dx(); }
