@@ -148,11 +148,11 @@ void run_master(const MasterOptions& o) {
     window_closed = s.running() && !stop_signalled();
   } else {
     station.start();
-  }
-  LinkLog log(station, o.log_interval);
-  while (!o.gui && s.running() && !stop_signalled()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    log.poll();
+    LinkLog log(station, o.log_interval);
+    while (s.running() && !stop_signalled()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      log.poll();
+    }
   }
   // The link as the session left it (before the announced end and its silence).
   const net::LinkSnapshot link = station.remote().link().snapshot();

@@ -17,6 +17,11 @@ bool same_length(double a, double b) { return std::abs(a - b) <= 1e-9 * std::max
 MasterGuiSession::MasterGuiSession(net::MasterStation& station, const std::string& local_scan, std::string where)
     : station_(station), where_(std::move(where)) {
   const net::StationConfigMessage& sc = station.station();
+  // The cheap check first: an old station is refused before a large scan is read.
+  if (!(std::isfinite(sc.kz) && sc.kz > 0.0))
+    throw Error(fmt::format("the slave station ({}) sent no cantilever stiffness (kz {}): it is older than this "
+                            "master",
+                            sc.surface, sc.kz));
   runtime::StackConfig c;
   c.surface = local_scan.empty() ? sc.surface : local_scan;
   c.channel = sc.surface_channel;
@@ -27,10 +32,6 @@ MasterGuiSession::MasterGuiSession(net::MasterStation& station, const std::strin
                             "({}) is {} x {} px, {:.6g} x {:.6g} um: give --view-surface a copy of the station's scan",
                             c.surface, scan_.xres, scan_.yres, 1e6 * scan_.xreal, 1e6 * scan_.yreal, sc.surface,
                             sc.scan_xres, sc.scan_yres, 1e6 * sc.scan_xreal, 1e6 * sc.scan_yreal));
-  if (!(std::isfinite(sc.kz) && sc.kz > 0.0))
-    throw Error(fmt::format("the slave station ({}) sent no cantilever stiffness (kz {}): it is older than this "
-                            "master",
-                            sc.surface, sc.kz));
   virtual_ = dynamic_cast<master::VirtualDevice*>(&station.device());
 }
 

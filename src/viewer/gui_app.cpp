@@ -11,10 +11,10 @@
 #include <imgui.h>
 
 #include "image_texture.hpp"
-#include "telenano/viewer/stack_session.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/surface/write_gsf.hpp"
 #include "telenano/viewer/overlay.hpp"
+#include "telenano/viewer/stack_session.hpp"
 
 namespace telenano::viewer {
 namespace {
