@@ -118,8 +118,7 @@ HeightMap make_rough(const RoughParams& p) {
   require_positive("rms", p.rms);
   require_positive("correlation_length", p.correlation_length);
   std::mt19937_64 rng(p.seed);
-  // Filtered in double (as the samples would be if stored as double), rounded
-  // to float once at the end.
+  // Filtered in double; the samples are rounded to float once, at the end.
   std::vector<double> z(m.data.size());
   for (double& v : z) v = gaussian(rng);
   // Separable periodic Gaussian filter; kernel exp(-2 r^2 / L^2), whose

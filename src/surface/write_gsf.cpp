@@ -1,14 +1,11 @@
 #include "telenano/surface/write_gsf.hpp"
 
 #include <bit>
-#include <cmath>
 #include <cstring>
-#include <limits>
 #include <string>
 
 #include <fmt/format.h>
 
-#include "telenano/core/error.hpp"
 #include "telenano/surface/file_bytes.hpp"
 
 namespace telenano::surface {

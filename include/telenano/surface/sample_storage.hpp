@@ -1,9 +1,9 @@
 // Storage of a height map's samples: large blocks are 2 MiB-aligned, advised
 // for transparent huge pages, and kept for reuse when a map is freed.
 //
-// Why: a fresh 128 MiB map costs the kernel 8-9 ms of page faults and zeroing
-// (64 THP faults), twice what the conversion of a 4096 x 4096 .gsf into it
-// costs. A program that reloads a scan (the GUI's Apply, a script converting
+// Why: a fresh 64 MiB map (a 4096 x 4096 scan) costs the kernel ~4 ms of
+// page faults and zeroing (32 THP faults), as much as reading the .gsf into
+// it. A program that reloads a scan (the GUI's Apply, a script converting
 // files in turn) frees a map of the same size just before it reads the next
 // one, so the freed block is kept and handed back: the next read writes into
 // memory that is already mapped. Kept blocks are marked MADV_FREE, so under
@@ -34,7 +34,7 @@ std::size_t release_kept_samples() noexcept;
 std::size_t kept_sample_bytes() noexcept;
 
 // An allocator that also leaves samples uninitialised on resize: a reader
-// fills every sample anyway, and zeroing 128 MiB first would cost a pass.
+// fills every sample anyway, and zeroing a 64 MiB map first would cost a pass.
 template <class T>
 struct SampleAllocator {
   using value_type = T;
