@@ -55,12 +55,11 @@ Session::Session(const SessionParts& parts, const SessionParams& params)
     : device_(parts.device),
       controller_(parts.controller),
       slave_(parts.slave),
-      deformer_(parts.deformer),
       params_(checked(params)),
       period_(1.0 / params.rate_hz),
       commands_(params.command_capacity),
       deformations_(params.deformation_capacity) {
-  if (deformer_ != nullptr) marks_ = std::make_unique<DeferredMarks>(*deformer_);
+  if (parts.deformer != nullptr) marks_ = std::make_unique<DeferredMarks>(*parts.deformer);
   if (!device_.is_open()) throw InvalidParameter("device", "closed", "must be open before the session is made");
 }
 

@@ -50,17 +50,29 @@ KeptBlocks& kept() noexcept {
   return k;
 }
 
+// Takes block i out of k (the caller holds k.mu).
+Kept remove_kept(KeptBlocks& k, std::size_t i) noexcept {
+  const Kept b = k.blocks[i];
+  for (std::size_t j = i + 1; j < k.count; ++j) k.blocks[j - 1] = k.blocks[j];
+  --k.count;
+  k.bytes -= b.bytes;
+  return b;
+}
+
+// Returns a block taken out of k to the system (outside the lock).
+void free_kept(const Kept& b) noexcept {
+  TELENANO_UNPOISON(b.p, b.bytes);
+  std::free(b.p);
+}
+
 void* take_kept(std::size_t rounded) noexcept {
   KeptBlocks& k = kept();
   const std::lock_guard lock(k.mu);
   for (std::size_t i = k.count; i-- > 0;) {
     if (k.blocks[i].bytes != rounded) continue;
-    void* p = k.blocks[i].p;
-    for (std::size_t j = i + 1; j < k.count; ++j) k.blocks[j - 1] = k.blocks[j];
-    --k.count;
-    k.bytes -= rounded;
-    TELENANO_UNPOISON(p, rounded);
-    return p;
+    const Kept b = remove_kept(k, i);
+    TELENANO_UNPOISON(b.p, b.bytes);
+    return b.p;
   }
   return nullptr;
 }
@@ -97,19 +109,12 @@ void free_samples(void* p, std::size_t bytes) noexcept {
     KeptBlocks& k = kept();
     const std::lock_guard lock(k.mu);
     // Make room by dropping the oldest blocks.
-    while (k.count > 0 && (k.count == kKeptSampleBlocks || k.bytes + rounded > kKeptSampleBytes)) {
-      evicted[n_evicted++] = k.blocks[0];
-      k.bytes -= k.blocks[0].bytes;
-      for (std::size_t j = 1; j < k.count; ++j) k.blocks[j - 1] = k.blocks[j];
-      --k.count;
-    }
+    while (k.count > 0 && (k.count == kKeptSampleBlocks || k.bytes + rounded > kKeptSampleBytes))
+      evicted[n_evicted++] = remove_kept(k, 0);
     k.blocks[k.count++] = Kept{p, rounded};
     k.bytes += rounded;
   }
-  for (std::size_t i = 0; i < n_evicted; ++i) {
-    TELENANO_UNPOISON(evicted[i].p, evicted[i].bytes);
-    std::free(evicted[i].p);
-  }
+  for (std::size_t i = 0; i < n_evicted; ++i) free_kept(evicted[i]);
 }
 
 std::size_t release_kept_samples() noexcept {
@@ -124,10 +129,7 @@ std::size_t release_kept_samples() noexcept {
     k.count = 0;
     k.bytes = 0;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    TELENANO_UNPOISON(all[i].p, all[i].bytes);
-    std::free(all[i].p);
-  }
+  for (std::size_t i = 0; i < n; ++i) free_kept(all[i]);
   return bytes;
 }
 

@@ -37,8 +37,8 @@
 #include "telenano/core/spsc_ring.hpp"
 #include "telenano/core/triple_buffer.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
-#include "telenano/runtime/deferred_marks.hpp"
 #include "telenano/master/haptic_device.hpp"
+#include "telenano/runtime/deferred_marks.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/slave/slave.hpp"
@@ -184,8 +184,7 @@ class Session {
   master::HapticDevice& device_;
   control::BilateralController& controller_;
   slave::Slave& slave_;
-  deformation::SurfaceDeformer* deformer_;
-  std::unique_ptr<DeferredMarks> marks_;  // when deformer_ is given
+  std::unique_ptr<DeferredMarks> marks_;  // when SessionParts::deformer is given
   SessionParams params_;
   double period_ = 0.0;  // [s]
 
