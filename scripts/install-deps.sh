@@ -1,27 +1,32 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages telenano needs. Run as root.
 #   install-deps.sh            what building and running the telenano command needs
-#   install-deps.sh --tests    plus what the test suite needs (clang for the fuzzers,
-#                              gwyddion for the converter-bridge tests)
+#   install-deps.sh --tests    plus what the test suite needs (GoogleTest and Google
+#                              Benchmark, clang for the fuzzers, gwyddion for the
+#                              converter-bridge tests, debootstrap for the fresh-install check)
+# Checked on a fresh Debian 12 minbase by scripts/fresh-install-check.sh: a
+# package the build needs but this list does not name fails there.
 set -euo pipefail
 
 build_pkgs=(
-  build-essential cmake ninja-build pkg-config git ca-certificates
+  build-essential cmake ninja-build pkg-config
   libeigen3-dev libcli11-dev nlohmann-json3-dev libfmt-dev libpng-dev
   libhdf5-dev                # recording export (telenano export --hdf5)
-  libglfw3-dev libgl-dev libegl-dev libimgui-dev libstb-dev   # the viewer (gui, render)
+  libglfw3-dev libimgui-dev  # the viewer (gui, render) ...
+  libopengl-dev libegl-dev libgl-dev   # ... GLVND's libOpenGL and libEGL (FindOpenGL), the GL headers
   libgl1-mesa-dri libegl-mesa0 libglx-mesa0                   # Mesa's software renderer
   libtomlplusplus-dev        # experiment configs (configs/paper.toml)
   libplplot-dev plplot-driver-cairo   # experiment plots (force.png)
   cyclonedds-dev cyclonedds-tools     # master and slave stations over DDS (idlc is in -tools)
-  libgtest-dev libbenchmark-dev
 )
 test_pkgs=(
+  libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs
   clang libclang-rt-14-dev   # libFuzzer + sanitizer runtimes for the fuzz targets
   gwyddion                   # the optional converter for the formats we do not read natively
   xvfb xauth                 # the GUI tests under xvfb-run
   iproute2                   # network-namespace tests (ip, tc netem)
   iptables libnetfilter-queue-dev   # ... the same delay and loss in user space where the kernel has no netem
+  debootstrap                # scripts/fresh-install-check.sh
 )
 
 pkgs=("${build_pkgs[@]}")

@@ -1,14 +1,24 @@
 #!/usr/bin/env bash
 # The test job: install what is needed, then
-#   1. release build with warnings as errors, all tests (ctest);
-#   2. ASan + UBSan build, all tests again;
-#   3. the libFuzzer targets, each for a bounded time (FUZZ_SECONDS, default 20).
+#   1. the fresh-install check: on a fresh Debian 12 minbase (debootstrap, in
+#      a chroot) the packages install-deps.sh names are enough to build and
+#      run telenano (scripts/fresh-install-check.sh);
+#   2. release build with warnings as errors, all tests (ctest);
+#   3. ASan + UBSan build, all tests again;
+#   4. the libFuzzer targets, each for a bounded time (FUZZ_SECONDS, default 20).
 # Usage (as root on Debian 12):  bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --tests
 jobs=$(nproc)
 fuzz_seconds=${FUZZ_SECONDS:-20}
+
+if [[ -n "${TELENANO_IN_FRESH_ROOT:-}" ]]; then
+  echo "== fresh-install check: skipped, this is the fresh root it made =="
+else
+  echo "== fresh-install check =="
+  bash scripts/fresh-install-check.sh
+fi
 
 echo "== release build (-Werror) =="
 cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DTELENANO_WERROR=ON >/dev/null

@@ -1,7 +1,7 @@
 set(TELENANO_SAMPLES_DIR "${PROJECT_SOURCE_DIR}/../shared/afm-samples" CACHE PATH
     "Folder of real AFM scans used by the reader tests")
 
-add_library(telenano_test_support STATIC support/samples.cpp support/run_cli.cpp)
+add_library(telenano_test_support STATIC support/samples.cpp support/run_cli.cpp support/no_system_calls.cpp)
 target_include_directories(telenano_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(telenano_test_support PRIVATE
   TELENANO_SAMPLES_DEFAULT="${TELENANO_SAMPLES_DIR}")

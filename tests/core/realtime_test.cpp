@@ -1,9 +1,12 @@
 #include "telenano/core/realtime.hpp"
 
+#include <sys/syscall.h>
+
 #include <chrono>
 
 #include <gtest/gtest.h>
 
+#include "no_system_calls.hpp"
 #include "telenano/core/alloc_guard.hpp"
 
 namespace telenano {
@@ -21,12 +24,19 @@ TEST(Realtime, NeverWakesBeforeTheDeadline) {
   }
 }
 
-// A deadline already passed must return, not sleep or spin (a hang here is
-// caught by the test timeout).
-TEST(Realtime, PastDeadlineReturns) {
-  const auto past = Clock::now() - 1s;
-  sleep_until_then_spin(past, 50us);
-  EXPECT_GT(Clock::now(), past);
+// A deadline already passed, or within the spin margin, is waited for
+// without a system call (no sleep); one beyond the margin sleeps first, so
+// that the loop does not spin whole periods under SCHED_FIFO.
+TEST(Realtime, SleepsOnlyUntilTheSpinMargin) {
+  const test::SandboxResult past = test::run_without_system_calls([] {
+    sleep_until_then_spin(Clock::now() - 1s, 50us);
+    sleep_until_then_spin(Clock::now() + 20us, 50us);
+  });
+  EXPECT_TRUE(past.clean()) << "system call " << past.forbidden << ", wait status " << past.status;
+  const test::SandboxResult future = test::run_without_system_calls([] {
+    sleep_until_then_spin(Clock::now() + 10ms, 50us);
+  });
+  EXPECT_EQ(future.forbidden, SYS_clock_nanosleep);
 }
 
 TEST(Realtime, WaitingAllocatesNothing) {

@@ -54,6 +54,13 @@ inline SlaveStationParams touch_station(double cap = 30.0) {
 
 inline constexpr const char* kTouchSurface = "synthetic:tips,xres=128,yres=128";
 
+// How far the most attractive force a receiver saw may lie from the one the
+// station sensed, when the receiver missed the states just before the
+// pull-off (best-effort keep-last-1 streams, late receive threads on a loaded
+// machine): the scripted retract (30 nm in 2 s) loads the 8 N/m lever at
+// kz v = 0.12 nN per 1 ms state, so 10 nN is some 80 states missed in a row.
+inline constexpr double kMissedStatesForce = 10e-9;  // [N]
+
 // The figures of one z touch (approach-retract over the highest apex).
 struct Touch {
   double pull_off = 0.0;       // most attractive sensed Fz [N]
@@ -166,13 +173,16 @@ class Child {
 };
 
 // A station in a child process, on `domain`, until a master asks it to stop.
-// Exit code 0 when it stopped on that request.
-inline int run_station(const DomainParams& domain, const SlaveStationParams& params) {
+// Exit code 0 when it stopped on that request. Its statistics at the end go
+// to `out` when given (plain data, e.g. in memory shared with the test).
+inline int run_station(const DomainParams& domain, const SlaveStationParams& params,
+                       SlaveStationStats* out = nullptr) {
   Domain d(domain);
   SlaveStation station(d, params);
   station.start();
   station.wait();
   const SlaveStationStats s = station.stats();
+  if (out != nullptr) *out = s;
   // On stderr, for the test log: what the station saw.
   std::fprintf(stderr,
                "station: %llu ticks, %llu missed, commands %llu accepted, %llu malformed, %llu non-finite, "
@@ -189,9 +199,10 @@ inline int run_station(const DomainParams& domain, const SlaveStationParams& par
   return s.stop_requested ? 0 : 3;
 }
 
-// Polls `done` every millisecond until it holds (true) or `seconds` pass (false).
+// Polls `done` every millisecond until it holds (true) or `seconds` pass
+// (false). The limit only stops a hang, not a loaded machine.
 template <class F>
-bool eventually(F done, double seconds = 10.0) {
+bool eventually(F done, double seconds = 60.0) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < until) {
     if (done()) return true;

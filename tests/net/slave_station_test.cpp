@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -224,14 +225,20 @@ TEST(SlaveStation, ItsLoopAllocatesNothingWhileDriven) {
   Rig rig("alloc");
   rig.station.start();
   const Vec3 o = rig.origin();
-  for (int i = 0; i < 300; ++i) {  // 0.3 s of a master moving 30 nm down
-    ASSERT_TRUE(rig.commands.write(rig.command(o + Vec3(0.0, 0.0, -1e-10 * i))));
+  // A master moving down 0.1 nm a millisecond, until the station has ticked
+  // and taken 200 of its commands (a loaded machine takes longer, that is all).
+  auto driven = [&] {
+    const SlaveStationStats s = rig.station.stats();
+    return s.ticks >= 200 && s.commands.accepted >= 200;
+  };
+  for (int i = 0; i < 60000 && !driven(); ++i) {
+    ASSERT_TRUE(rig.commands.write(rig.command(o + Vec3(0.0, 0.0, -1e-10 * std::min(i, 300)))));
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   rig.station.stop();
   const SlaveStationStats s = rig.station.stats();
-  EXPECT_GT(s.ticks, 200u);
-  EXPECT_GT(s.commands.accepted, 200u);
+  EXPECT_GE(s.ticks, 200u);
+  EXPECT_GE(s.commands.accepted, 200u);
   EXPECT_EQ(rig.station.loop_allocations(), 0u);
 }
 

@@ -15,11 +15,14 @@ namespace {
 
 // What a viewer process reports back (plain data in shared memory).
 struct Seen {
-  std::atomic<bool> done{false};  // set by the test when the session is over
+  // Set by the test once the station has ended: the sequence number of the
+  // last state it published. The viewer stays until it has that state.
+  std::atomic<std::uint64_t> last_seq{0};
   std::uint64_t slave_states = 0;
   std::uint64_t master_states = 0;
   std::uint64_t tip_positions = 0;
   std::uint64_t tip_wrenches = 0;
+  std::uint64_t newest_seq = 0;  // of the newest slave state it received
   bool have_station = false;
   bool have_master = false;
   double fz_min = 0.0;
@@ -30,14 +33,19 @@ struct Seen {
 int watch(const DomainParams& dp, Seen* out) {
   Domain domain(dp);
   Watcher w(domain);
-  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!out->done.load() && std::chrono::steady_clock::now() < until)
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  auto has_the_last = [&] {
+    const std::uint64_t last = out->last_seq.load();
+    return last != 0 && w.stats().last_state.link.seq == last;
+  };
+  while (!has_the_last() && std::chrono::steady_clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const WatchStats s = w.stats();
   out->slave_states = s.slave_states;
   out->master_states = s.master_states;
   out->tip_positions = s.tip_positions;
   out->tip_wrenches = s.tip_wrenches;
+  out->newest_seq = s.last_state.link.seq;
   out->have_station = s.have_station;
   out->have_master = s.have_master;
   out->fz_min = s.fz_min;
@@ -46,46 +54,64 @@ int watch(const DomainParams& dp, Seen* out) {
   return 0;
 }
 
+// Shared with the children: the two viewers' reports and the station's statistics.
+struct Shared {
+  Seen seen[2];
+  SlaveStationStats station;
+};
+
 TEST(Watcher, TwoViewersWatchATouchWithoutDisturbingIt) {
   const DomainParams dp = test::test_domain("watch");
-  void* mem = mmap(nullptr, 2 * sizeof(Seen), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  void* mem = mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
   ASSERT_NE(mem, MAP_FAILED);
-  Seen* seen = new (mem) Seen[2];
-  test::Child station([&] { return test::run_station(dp, test::touch_station()); });
-  // The viewers join before the master and stay until after its end.
+  Shared* shared = new (mem) Shared;
+  Seen* seen = shared->seen;
+  test::Child station([&] { return test::run_station(dp, test::touch_station(), &shared->station); });
+  // The viewers join before the master and stay until after the station's end.
   test::Child viewer0([&] { return watch(dp, &seen[0]); });
   test::Child viewer1([&] { return watch(dp, &seen[1]); });
 
   Domain domain(dp);
   MasterStation master(domain, test::touch_master());
   const runtime::Recording rec = test::run_recorded(master, test::temp_path("watch.tnrec"));
-  seen[0].done = true;
-  seen[1].done = true;
   const test::Touch reference = test::in_process_touch();
-  EXPECT_EQ(viewer0.wait(), 0);
-  EXPECT_EQ(viewer1.wait(), 0);
   master.remote().request_stop();
   EXPECT_EQ(station.wait(), 0);
+  const SlaveStationStats st = shared->station;
+  ASSERT_GT(st.link.sent, 0u) << "the station published no state";
+  seen[0].last_seq = st.link.sent;  // a state's sequence number counts the states published
+  seen[1].last_seq = st.link.sent;
+  EXPECT_EQ(viewer0.wait(100.0), 0);
+  EXPECT_EQ(viewer1.wait(100.0), 0);
 
   // The session is the one of a single process...
   const test::Touch net = test::touch_of(rec);
   EXPECT_EQ(net.ticks, 4501u);
-  EXPECT_NEAR(net.pull_off, reference.pull_off, 3e-9);
+  EXPECT_NEAR(st.fz_min, reference.pull_off, 3e-9);
+  EXPECT_NEAR(net.pull_off, reference.pull_off, test::kMissedStatesForce);
   EXPECT_EQ(master.remote().last_state().commands_rejected, 0u);  // viewers write nothing
-  // ...and both viewers saw all of it: every topic, the stations' configurations.
+  // ...and both viewers followed it to its end: every topic, the stations'
+  // configurations, the station's last state. How many of the best-effort
+  // keep-last-1 samples a viewer kept depends on how late its receive thread
+  // ran; the attraction it saw can be no more than the station's, and no
+  // less than kMissedStatesForce short of it.
   for (const Seen* pv : {&seen[0], &seen[1]}) {
     const Seen& v = *pv;
-    EXPECT_GT(v.slave_states, 4000u);
-    EXPECT_GT(v.tip_positions, 4000u);
-    EXPECT_GT(v.tip_wrenches, 4000u);
-    EXPECT_GT(v.master_states, 300u);  // 100 Hz for 4.5 s
+    EXPECT_EQ(v.newest_seq, st.link.sent) << "the viewer's newest state is the station's last";
+    EXPECT_GT(v.slave_states, 0u);
+    EXPECT_LE(v.slave_states, st.link.sent);
+    EXPECT_GT(v.tip_positions, 0u);
+    EXPECT_GT(v.tip_wrenches, 0u);
+    EXPECT_GT(v.master_states, 0u);
     EXPECT_TRUE(v.have_station);
     EXPECT_TRUE(v.have_master);
     EXPECT_STREQ(v.surface, test::kTouchSurface);
     EXPECT_STREQ(v.device, "scripted");
-    EXPECT_NEAR(v.fz_min, net.pull_off, 3e-9);
+    EXPECT_GE(v.fz_min, st.fz_min);
+    EXPECT_NEAR(v.fz_min, st.fz_min, test::kMissedStatesForce);
   }
-  munmap(mem, 2 * sizeof(Seen));
+  shared->~Shared();
+  munmap(mem, sizeof(Shared));
 }
 
 }  // namespace

@@ -1,10 +1,5 @@
 #include "telenano/runtime/session.hpp"
 
-#include <linux/filter.h>
-#include <linux/seccomp.h>
-#include <signal.h>
-#include <sys/mman.h>
-#include <sys/prctl.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "no_system_calls.hpp"
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
@@ -47,63 +43,8 @@ std::filesystem::path temp_file(const char* name) {
                                                    std::to_string(::getpid()) + ".tnrec");
 }
 
-// The number of the first forbidden system call a child made, in memory the
-// parent shares (MAP_SHARED before the fork); -1 while none was made.
-volatile long* g_forbidden_call = nullptr;
-
-// SIGSYS from SECCOMP_RET_TRAP: note which call it was and leave. Only
-// exit_group is allowed from here (it is let through by the filter).
-void on_forbidden_call(int, siginfo_t* info, void*) {
-  *g_forbidden_call = info->si_syscall;
-  syscall(SYS_exit_group, 4);
-}
-
-// Installs a seccomp filter on the calling thread that traps any system call
-// but reading the clock and exiting, and the return from the trap's handler.
-bool forbid_system_calls() {
-  struct sigaction sa {};
-  sa.sa_sigaction = on_forbidden_call;
-  sa.sa_flags = SA_SIGINFO;
-  if (sigaction(SIGSYS, &sa, nullptr) != 0) return false;
-  sock_filter filter[] = {
-      BPF_STMT(BPF_LD | BPF_W | BPF_ABS, static_cast<std::uint32_t>(offsetof(seccomp_data, nr))),
-      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, SYS_exit_group, 4, 0),
-      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, SYS_exit, 3, 0),
-      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, SYS_clock_gettime, 2, 0),
-      BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, SYS_rt_sigreturn, 1, 0),
-      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_TRAP),
-      BPF_STMT(BPF_RET | BPF_K, SECCOMP_RET_ALLOW),
-  };
-  sock_fprog prog{static_cast<unsigned short>(sizeof(filter) / sizeof(filter[0])), filter};
-  if (prctl(PR_SET_NO_NEW_PRIVS, 1, 0, 0, 0) != 0) return false;
-  return syscall(SYS_seccomp, SECCOMP_SET_MODE_FILTER, 0, &prog) == 0;
-}
-
-struct SandboxResult {
-  int status = 0;          // the child's wait status
-  long forbidden = -1;     // the system call it was stopped at, -1 if none
-  bool clean() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0 && forbidden < 0; }
-};
-
-// Runs `body` in a forked child under forbid_system_calls().
-template <class F>
-SandboxResult run_without_system_calls(F body) {
-  void* shared = mmap(nullptr, sizeof(long), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (shared == MAP_FAILED) return SandboxResult{-1, -1};
-  g_forbidden_call = static_cast<volatile long*>(shared);
-  *g_forbidden_call = -1;
-  const pid_t pid = fork();
-  if (pid == 0) {
-    if (!forbid_system_calls()) syscall(SYS_exit_group, 3);
-    body();
-    syscall(SYS_exit_group, 0);
-  }
-  SandboxResult r;
-  waitpid(pid, &r.status, 0);
-  r.forbidden = *g_forbidden_call;
-  munmap(shared, sizeof(long));
-  return r;
-}
+using test::run_without_system_calls;
+using test::SandboxResult;
 
 }  // namespace
 
@@ -216,7 +157,7 @@ TEST(Session, TicksMakeNoSystemCallSoNoIoAndNoBlockingLock) {
   const SandboxResult caught = run_without_system_calls([] { (void)syscall(SYS_getpid); });
   EXPECT_EQ(caught.forbidden, SYS_getpid);
   ASSERT_TRUE(WIFEXITED(caught.status));
-  EXPECT_EQ(WEXITSTATUS(caught.status), 4);
+  EXPECT_EQ(WEXITSTATUS(caught.status), test::kForbiddenCallExit);
   stack.session().detach_recorder();
   std::filesystem::remove(path);
 }

@@ -37,9 +37,10 @@ struct GuiHarness {
   }
 };
 
-// Calls `step` until `done` holds or `guard` passes.
+// Calls `step` until `done` holds or `guard` passes. The guard only stops a
+// hang: a loaded machine under the sanitizers draws a frame in a second.
 inline bool eventually(const std::function<bool()>& done, const std::function<void()>& step,
-                       std::chrono::seconds guard = std::chrono::seconds(20)) {
+                       std::chrono::seconds guard = std::chrono::seconds(120)) {
   const auto until = std::chrono::steady_clock::now() + guard;
   while (std::chrono::steady_clock::now() < until) {
     if (done()) return true;
