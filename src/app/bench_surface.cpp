@@ -1,130 +1,22 @@
-// `telenano bench surface [--json]`: reading a 4096 x 4096 .gsf (64 MiB) and
-// .gwy (128 MiB) from the page cache against the memcpy rate of the same
-// machine in the same run (goal: gsf >= 50 % of memcpy), and the cost of one
-// bilinear sample (goal <= 50 ns).
-//
-// The reads free each map before the next, as a program reloading a scan
-// does, so the sample storage comes back from the kept blocks
-// (sample_storage.hpp) like memcpy's already-touched buffers. Reads into
-// fresh memory, which pay the kernel's page faults and zeroing, are timed
-// apart against a memcpy into fresh memory of the same size.
-#include <algorithm>
-#include <chrono>
-#include <cstring>
-#include <filesystem>
+// `telenano bench surface [--json]`: the surface module's I/O and sampling
+// figures (surface/surface_bench.hpp) for a 4096 x 4096 map by default.
 #include <iostream>
 #include <memory>
-#include <random>
-#include <unistd.h>
-#include <vector>
 
 #include <fmt/format.h>
 
-#include "bench_util.hpp"
 #include "command.hpp"
-#include "telenano/surface/read_gsf.hpp"
-#include "telenano/surface/read_gwy.hpp"
-#include "telenano/surface/sampling.hpp"
-#include "telenano/surface/synthetic.hpp"
-#include "telenano/surface/write_gsf.hpp"
-#include "telenano/surface/write_gwy.hpp"
+#include "telenano/surface/surface_bench.hpp"
 
 namespace telenano::app {
 namespace {
 
-template <class F>
-double median_seconds(F&& body, int repeats) {
-  std::vector<double> t;
-  for (int i = 0; i < repeats; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    body();
-    const auto t1 = std::chrono::steady_clock::now();
-    t.push_back(std::chrono::duration<double>(t1 - t0).count());
-  }
-  return percentile(std::move(t), 0.5);
-}
-
 void run_bench_surface(bool json, std::size_t n) {
-  surface::RoughParams rp;
-  rp.xres = rp.yres = n;
-  rp.xreal = rp.yreal = 10e-6;
-  rp.correlation_length = 30e-9;
-  const surface::HeightMap map = surface::make_rough(rp);
-
-  const auto dir = std::filesystem::temp_directory_path() / fmt::format("telenano-bench-{}", ::getpid());
-  std::filesystem::create_directories(dir);
-  const auto gsf = dir / "bench.gsf", gwy = dir / "bench.gwy";
-  surface::write_gsf_file(gsf, map);
-  surface::write_gwy_file(gwy, std::span(&map, 1));
-  const double gsf_bytes = static_cast<double>(std::filesystem::file_size(gsf));
-  const double gwy_bytes = static_cast<double>(std::filesystem::file_size(gwy));
-
-  // Warm the page cache, then time whole reads (open, map, convert, free).
-  do_not_optimize(surface::read_gsf_file(gsf).channels.front().data[0]);
-  do_not_optimize(surface::read_gwy_file(gwy).channels.front().data[0]);
-  // memcpy of the same byte count as the .gsf between touched buffers, in a
-  // block of its own (interleaved with the reads it would pay for their
-  // dirty lines and run slower: a weaker baseline), before and after the
-  // reads; the faster of the two medians is the baseline.
-  const auto bytes = static_cast<std::size_t>(gsf_bytes);
-  auto src = std::make_unique<char[]>(bytes), dst = std::make_unique<char[]>(bytes);
-  std::memset(src.get(), 1, bytes);
-  std::memset(dst.get(), 2, bytes);
-  auto memcpy_block = [&] {
-    return median_seconds([&] {
-      std::memcpy(dst.get(), src.get(), bytes);
-      do_not_optimize(dst[bytes / 2]);
-    }, 9);
-  };
-  const double t_memcpy_before = memcpy_block();
-  const double t_gsf = median_seconds([&] { do_not_optimize(surface::read_gsf_file(gsf).channels.front().data[7]); }, 9);
-  // Reloading into a map that already has its (touched) storage: a separate
-  // figure, not the goal's.
-  surface::HeightMap reused;
-  surface::read_gsf_file_into(gsf, reused);
-  const double t_reuse = median_seconds([&] {
-    surface::read_gsf_file_into(gsf, reused);
-    do_not_optimize(reused.data[7]);
-  }, 9);
-  const double t_gwy = median_seconds([&] { do_not_optimize(surface::read_gwy_file(gwy).channels.front().data[7]); }, 7);
-  const double t_memcpy = std::min(t_memcpy_before, memcpy_block());
-  // Fresh memory on both sides: no kept block, and a memcpy into a block
-  // of the map's size just allocated (the same huge-page storage).
-  const double t_gsf_fresh = median_seconds([&] {
-    surface::detail::release_kept_samples();
-    do_not_optimize(surface::read_gsf_file(gsf).channels.front().data[7]);
-  }, 7);
-  const double t_memcpy_fresh = median_seconds([&] {
-    surface::detail::release_kept_samples();
-    surface::HeightData fresh(bytes / sizeof(surface::Sample));
-    std::memcpy(fresh.data(), src.get(), bytes);
-    do_not_optimize(fresh[bytes / 8]);
-  }, 7);
-  surface::detail::release_kept_samples();
-
-  // The haptic loop samples near the tip: points in a 1 um square (the
-  // figure the goal is about); points spread over the whole 128 MiB map give
-  // the cache-cold cost for comparison.
-  std::mt19937_64 rng(7);
-  auto points = [&](double w, double h) {
-    std::vector<std::pair<double, double>> pts(4096);
-    for (auto& p : pts) {
-      p.first = 0.3 * map.xreal + static_cast<double>(rng() >> 11) * 0x1.0p-53 * w;
-      p.second = 0.3 * map.yreal + static_cast<double>(rng() >> 11) * 0x1.0p-53 * h;
-    }
-    return pts;
-  };
-  auto time_points = [&](const std::vector<std::pair<double, double>>& pts) {
-    return median_ns_per_call([&](std::size_t i) {
-      const auto& p = pts[i & 4095];
-      do_not_optimize(surface::sample_bilinear(map, p.first, p.second).z);
-    }, 1u << 20);
-  };
-  const double ns = time_points(points(std::min(1e-6, 0.7 * map.xreal), std::min(1e-6, 0.7 * map.yreal)));
-  const double ns_cold = time_points(points(0.7 * map.xreal, 0.7 * map.yreal));
-
-  std::error_code ec;
-  std::filesystem::remove_all(dir, ec);
+  const surface::SurfaceBenchFigures f = surface::bench_surface_io(n);
+  const double gsf_bytes = f.gsf_bytes, gwy_bytes = f.gwy_bytes;
+  const double t_gsf = f.t_gsf, t_gwy = f.t_gwy, t_memcpy = f.t_memcpy, t_reuse = f.t_reuse;
+  const double t_gsf_fresh = f.t_gsf_fresh, t_memcpy_fresh = f.t_memcpy_fresh;
+  const double ns = f.sample_bilinear_ns, ns_cold = f.sample_bilinear_cold_ns;
   const double mb = 1e6;
   const double gsf_rate = gsf_bytes / t_gsf / mb, gwy_rate = gwy_bytes / t_gwy / mb;
   const double mem_rate = gsf_bytes / t_memcpy / mb, reuse_rate = gsf_bytes / t_reuse / mb;

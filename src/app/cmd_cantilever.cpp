@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "flag_names.hpp"
 #include "telenano/core/constants.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/physics/cantilever.hpp"
@@ -23,19 +24,16 @@ struct CantileverOptions {
 
 // CLI flag names for the library's parameter names, so that errors name
 // what the user typed.
-const char* flag_for(const std::string& parameter) {
-  if (parameter == "length") return "--length";
-  if (parameter == "width") return "--width";
-  if (parameter == "thickness") return "--thickness";
-  if (parameter == "tip_height") return "--tip-height";
-  if (parameter == "tilt") return "--tilt-deg";
-  if (parameter == "poisson") return "--poisson";
-  if (parameter == "kz") return "--kz";
-  if (parameter == "youngs_modulus") return "--youngs-modulus";
-  if (parameter == "yield_strength") return "--yield-strength";
-  if (parameter == "density") return "--density";
-  return nullptr;
-}
+constexpr FlagName kFlags[] = {{"length", "--length"},
+                              {"width", "--width"},
+                              {"thickness", "--thickness"},
+                              {"tip_height", "--tip-height"},
+                              {"tilt", "--tilt-deg"},
+                              {"poisson", "--poisson"},
+                              {"kz", "--kz"},
+                              {"youngs_modulus", "--youngs-modulus"},
+                              {"yield_strength", "--yield-strength"},
+                              {"density", "--density"}};
 
 void run(const CantileverOptions& o) {
   physics::CantileverParameters p;
@@ -53,14 +51,11 @@ void run(const CantileverOptions& o) {
     throw InvalidParameter("--temperature", o.temperature, "must be > 0");
   std::optional<physics::Cantilever> c;
   try {
-    c.emplace(p);
+    with_flag_names(kFlags, [&] { c.emplace(p); });
   } catch (const InvalidParameter& e) {
-    const char* flag = flag_for(e.parameter());
-    if (!flag) throw;
-    if (e.parameter() == "tilt") throw InvalidParameter(flag, o.tilt_deg, "must lie in [0, 90) deg");
-    // Re-throw with the flag name (the value and reason are in the message).
-    std::string msg = e.what();
-    throw Error(std::string(flag) + msg.substr(e.parameter().size()));
+    // The library checks the tilt in radians; the flag gives degrees.
+    if (e.parameter() == "--tilt-deg") throw InvalidParameter("--tilt-deg", o.tilt_deg, "must lie in [0, 90) deg");
+    throw;
   }
   nlohmann::json j;
   j["kz"] = c->kz();

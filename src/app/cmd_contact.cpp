@@ -2,7 +2,6 @@
 // nondimensional (Johnson-Greenwood units, --lambda) or for a real tip-sample
 // pair in SI (--radius, --youngs-modulus, ...).
 #include <iostream>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -10,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "flag_names.hpp"
 #include "force_curve_csv.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/physics/force_curve.hpp"
@@ -30,20 +30,6 @@ struct MdOptions {
   std::size_t points = 2001;
   bool json = false;
 };
-
-// Runs `f`, renaming a library parameter in an InvalidParameter to the CLI
-// flag the user typed.
-template <class F>
-void with_flag_names(const std::map<std::string, std::string>& flags, F&& f) {
-  try {
-    f();
-  } catch (const InvalidParameter& e) {
-    const auto it = flags.find(e.parameter());
-    if (it == flags.end()) throw;
-    const std::string msg = e.what();
-    throw Error(it->second + msg.substr(e.parameter().size()));
-  }
-}
 
 void run_nondimensional(const MdOptions& o) {
   const int modes = (o.load ? 1 : 0) + (o.delta ? 1 : 0) + (o.pull_off ? 1 : 0);

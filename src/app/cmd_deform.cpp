@@ -13,12 +13,13 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
+#include "flag_names.hpp"
+#include "parse_values.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/validate.hpp"
 #include "telenano/deformation/contact_dent.hpp"
 #include "telenano/deformation/elastic_reference.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
-#include "telenano/physics/materials.hpp"
 #include "telenano/surface/load_surface.hpp"
 #include "telenano/surface/sampling.hpp"
 #include "telenano/surface/write_gsf.hpp"
@@ -42,85 +43,22 @@ struct DeformOptions {
   bool json = false;
 };
 
-// "X,Y" in metres.
-std::pair<double, double> parse_point(const std::string& text) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
-    throw InvalidParameter("--at", text, "must be X,Y in metres (frame S)");
-  auto number = [&](const std::string& part) {
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(v))
-      throw InvalidParameter("--at", text, "must be X,Y in metres (frame S)");
-    return v;
-  };
-  return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
-}
+// Errors name the flags (the library names its request's fields).
+constexpr FlagName kDentFlags[] = {{"radius", "--radius"},     {"tip_material", "--tip-material"},
+                                  {"material", "--material"}, {"youngs_modulus", "--youngs-modulus"},
+                                  {"poisson", "--poisson"},   {"depth", "--depth"},
+                                  {"load", "--load"}};
 
-// The dent the contact mechanics gives for the options: Maugis-Dugdale when
-// the sample comes from the materials table (work of adhesion from the
-// Hamaker constants, z0 = 0.3 nm), Hertz for a sample given by E and nu.
-struct DentChoice {
-  deformation::Dent dent;
-  std::string model;
-};
-
-// A table entry, the error naming the flag rather than the API argument.
-const physics::Material& table_material(const char* flag, const std::string& name) {
-  try {
-    return physics::material(name);
-  } catch (const InvalidParameter& e) {
-    throw InvalidParameter(flag, name, e.what());
-  }
-}
-
-DentChoice choose_dent(const DeformOptions& o) {
-  require_positive("--radius", o.radius);
-  const physics::Material& tip = table_material("--tip-material", o.tip_material);
-  const bool custom = o.youngs_modulus.has_value() || o.poisson.has_value();
-  if (custom && !o.material.empty())
-    throw InvalidParameter("--material", o.material, "give either --material or --youngs-modulus/--poisson");
-  if (custom && !(o.youngs_modulus && o.poisson))
-    throw InvalidParameter(o.youngs_modulus ? "--poisson" : "--youngs-modulus", "(missing)",
-                           "--youngs-modulus and --poisson go together");
-  if (o.depth) require_positive("--depth", *o.depth);
-  if (o.load) require_positive("--load", *o.load);
-
-  if (!o.material.empty()) {
-    const physics::Material& s = table_material("--material", o.material);
-    physics::MaugisDugdaleParameters p;
-    p.radius = o.radius;
-    p.tip = tip.elastic();
-    p.sample = s.elastic();
-    p.work_of_adhesion = physics::work_of_adhesion_from_hamaker(physics::combined_hamaker(tip.hamaker, s.hamaker));
-    p.z0 = 0.3e-9;
-    const physics::MaugisDugdaleContact md(p);
-    if (o.depth) return {deformation::md_dent_at_depth(md, *o.depth), "maugis-dugdale"};
-    try {
-      return {deformation::md_dent_at_load(md, *o.load), "maugis-dugdale"};
-    } catch (const InvalidParameter& e) {
-      throw InvalidParameter("--load", *o.load, e.what());
-    }
-  }
-  if (custom) {
-    physics::ElasticBody sample{*o.youngs_modulus, *o.poisson};
-    double e_star = 0.0;
-    try {
-      e_star = physics::reduced_modulus(tip.elastic(), sample, "tip", "sample");
-    } catch (const InvalidParameter& e) {
-      throw InvalidParameter(e.parameter() == "sample.nu" ? "--poisson" : "--youngs-modulus",
-                             e.parameter() == "sample.nu" ? *o.poisson : *o.youngs_modulus, e.what());
-    }
-    if (o.depth) return {deformation::hertz_dent_at_depth(*o.depth, o.radius), "hertz"};
-    return {deformation::hertz_dent_at_load(*o.load, o.radius, e_star), "hertz"};
-  }
-  if (o.load) throw InvalidParameter("--load", *o.load, "needs the sample: --material or --youngs-modulus/--poisson");
-  return {deformation::hertz_dent_at_depth(*o.depth, o.radius), "hertz"};
+deformation::DentChoice choose_dent(const DeformOptions& o) {
+  deformation::DentRequest r;
+  r.radius = o.radius;
+  r.tip_material = o.tip_material;
+  r.material = o.material;
+  r.youngs_modulus = o.youngs_modulus;
+  r.poisson = o.poisson;
+  r.depth = o.depth;
+  r.load = o.load;
+  return with_flag_names(kDentFlags, [&] { return deformation::choose_dent(r); });
 }
 
 void run_report(bool json) {
@@ -174,8 +112,8 @@ void run_deform(const DeformOptions& o) {
   const std::string ext = out.extension().string();
   if (o.out.empty() || (ext != ".gsf" && ext != ".gwy"))
     throw InvalidParameter("--out", o.out, "must be a .gsf or .gwy file");
-  const auto [x0, y0] = parse_point(o.at);
-  const DentChoice choice = choose_dent(o);
+  const auto [x0, y0] = parse_numbers<2>("--at", o.at, ',', "must be X,Y in metres (frame S)");
+  const deformation::DentChoice choice = choose_dent(o);
 
   surface::SurfaceFile file = surface::load_surface(o.surface);
   surface::HeightMap& scan = file.channels.front();

@@ -11,42 +11,29 @@
 #include <fmt/format.h>
 
 #include "command.hpp"
-#include "demo.hpp"
-#include "demo_afm.hpp"
+#include "flag_names.hpp"
 #include "force_curve_csv.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/validate.hpp"
+#include "telenano/experiment/approach_retract.hpp"
 #include "telenano/experiment/deform_sequence.hpp"
 #include "telenano/experiment/touch.hpp"
 #include "telenano/surface/load_surface.hpp"
 
 namespace telenano::app {
+namespace {
 
-physics::MaugisDugdaleParameters DemoConfig::silicon_on_silicon() {
-  physics::MaugisDugdaleParameters p;
-  p.radius = 30e-9;
-  p.tip = {169e9, 0.3};
-  p.sample = {169e9, 0.3};
-  p.work_of_adhesion = 0.48;
-  p.z0 = 0.3e-9;
-  return p;
-}
-
-DemoResult run_force_curve_demo(const DemoConfig& config, std::ostream& out) {
-  const physics::MaugisDugdaleContact model(config.contact);
-  const auto curve = physics::approach_retract(model, config.start, config.end, config.points);
-  DemoResult r;
-  r.lambda = model.lambda();
-  r.model_pull_off_force = model.pull_off_force();
-  r.curve = physics::summarize(curve);
-  if (!config.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(config.out_dir, ec);
-    if (ec) throw FileError(config.out_dir, ec.message());
-    r.csv_path = (std::filesystem::path(config.out_dir) / "force_curve.csv").string();
-    write_force_curve_csv(r.csv_path, curve);
-  }
+// The contact model alone: prints its summary, writes DIR/force_curve.csv.
+void run_model_demo(const std::string& out_dir, std::ostream& out) {
+  const experiment::ModelCurveConfig config;
+  const experiment::ModelCurve r = experiment::run_model_curve(config);
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw FileError(out_dir, ec.message());
+  const std::string csv = (std::filesystem::path(out_dir) / "force_curve.csv").string();
+  write_force_curve_csv(csv, r.samples);
   const double step = (config.start - config.end) / static_cast<double>(config.points - 1);
+  const physics::MaugisDugdaleParameters& c = config.contact;
   out << fmt::format(
       "telenano demo: approach-retract of a {:g} nm tip (E = {:g} GPa, nu = {:g}) on a flat "
       "(E = {:g} GPa, nu = {:g}),\n"
@@ -58,18 +45,30 @@ DemoResult run_force_curve_demo(const DemoConfig& config, std::ostream& out) {
       "                         {:.2f} nN load-controlled pull-off (the force an operator feels)\n"
       "  jump-off at separation {:+.3f} nm (model: {:+.3f} nm)\n"
       "  hysteresis (work lost) {:.3g} aJ\n",
-      config.contact.radius * 1e9, config.contact.tip.youngs_modulus * 1e-9, config.contact.tip.poisson,
-      config.contact.sample.youngs_modulus * 1e-9, config.contact.sample.poisson,
-      config.contact.work_of_adhesion, config.contact.z0 * 1e9, model.sigma0() * 1e-9, model.h0() * 1e9,
-      model.lambda(), config.start * 1e9, config.end * 1e9, config.start * 1e9, config.points, step * 1e12,
-      r.curve.jump_in_separation * 1e9, model.jump_in_separation() * 1e9, r.curve.max_repulsive_force * 1e9,
-      config.end * 1e9, r.curve.pull_off_force * 1e9, r.model_pull_off_force * 1e9,
-      r.curve.jump_off_separation * 1e9, model.jump_off_separation() * 1e9, r.curve.hysteresis_energy * 1e18);
-  if (!r.csv_path.empty()) out << "  curve written to " << r.csv_path << '\n';
-  return r;
+      c.radius * 1e9, c.tip.youngs_modulus * 1e-9, c.tip.poisson, c.sample.youngs_modulus * 1e-9, c.sample.poisson,
+      c.work_of_adhesion, c.z0 * 1e9, r.sigma0 * 1e-9, r.h0 * 1e9, r.lambda, config.start * 1e9, config.end * 1e9,
+      config.start * 1e9, config.points, step * 1e12, r.summary.jump_in_separation * 1e9, r.model_jump_in * 1e9,
+      r.summary.max_repulsive_force * 1e9, config.end * 1e9, r.summary.pull_off_force * 1e9,
+      r.model_pull_off_force * 1e9, r.summary.jump_off_separation * 1e9, r.model_jump_off * 1e9,
+      r.summary.hysteresis_energy * 1e18);
+  out << "  curve written to " << csv << '\n';
 }
 
-namespace {
+// The simulated AFM on the highest point of the demo surface.
+void run_instrument_demo(const std::string& surface_spec, double max_force, std::ostream& out) {
+  const experiment::InstrumentTouch r = with_flag_names({{"max_force", "--max-force"}, {"surface", "--surface"}},
+                                                        [&] { return experiment::run_instrument_touch(surface_spec, max_force); });
+  out << fmt::format(
+      "telenano demo: the simulated AFM (paper Sec. 5 cantilever, kz = {:g} N/m, 34.4 nm/V bridge) on '{}'\n"
+      "  ({} x {} px over {:.3g} x {:.3g} um), touching its highest point at ({:.3f}, {:.3f}) um, z = {:.1f} nm\n"
+      "  approach and retract at 0.1 um/s, 10 kHz ticks, stage servo, noise and ADC on\n"
+      "  jump-in  at undeflected gap {:+.3f} nm\n"
+      "  max repulsive force    {:.1f} nN (sensed through the bridge)\n"
+      "  pull-off force         {:.1f} nN (sensed)\n"
+      "  jump-off at undeflected gap {:+.3f} nm\n",
+      r.kz, surface_spec, r.xres, r.yres, r.xreal * 1e6, r.yreal * 1e6, r.apex_x * 1e6, r.apex_y * 1e6,
+      r.apex_z * 1e9, r.jump_in_gap * 1e9, r.max_force * 1e9, r.pull_off_force * 1e9, r.jump_off_gap * 1e9);
+}
 
 void run_experiments_demo(const std::string& out_dir, const std::string& surface_spec, std::ostream& out) {
   experiment::ExperimentConfig cfg = experiment::paper_config();
@@ -105,11 +104,9 @@ const RegisterCommand kDemo("demo", [](CLI::App& parent) {
   cmd->add_option("--max-force", *max_force, "Repulsive force at which the instrument retracts [N] (default 100e-9)");
   cmd->callback([out_dir, surface_spec, max_force] {
     require_positive("--max-force", *max_force);  // before any output
-    DemoConfig config;
-    config.out_dir = *out_dir;
-    run_force_curve_demo(config, std::cout);
+    run_model_demo(*out_dir, std::cout);
     std::cout << '\n';
-    run_afm_demo(*surface_spec, *max_force, std::cout);
+    run_instrument_demo(*surface_spec, *max_force, std::cout);
     std::cout << '\n';
     run_experiments_demo(*out_dir, *surface_spec, std::cout);
   });

@@ -27,12 +27,9 @@ PdGains PdGains::for_stage(double mass, double stage_stiffness, double stage_dam
 }
 
 void validate(const PdGains& g) {
-  static const char* axis[3] = {"x", "y", "z"};
-  for (int i = 0; i < 3; ++i) {
-    require_non_negative(std::string("kp.") + axis[i], g.kp[i]);
-    require_non_negative(std::string("kv.") + axis[i], g.kv[i]);
-    require_non_negative(std::string("kff.") + axis[i], g.kff[i]);
-  }
+  require_non_negative("kp", g.kp);
+  require_non_negative("kv", g.kv);
+  require_non_negative("kff", g.kff);
 }
 
 }  // namespace telenano::control

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <set>
+#include <utility>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -43,6 +45,10 @@ class Reader {
         wrong_type(table, key, "a number");
       }
     }
+  }
+  // Several numbers of one table: {key, where it goes}.
+  void numbers(const char* table, std::initializer_list<std::pair<const char*, double*>> keys) {
+    for (const auto& [key, out] : keys) number(table, key, *out);
   }
   void number(const char* table, const char* key, std::optional<double>& out) {
     double v = out.value_or(0.0);
@@ -144,13 +150,12 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
   r.number("surface", "clearance", s.start_clearance);
 
   physics::MaugisDugdaleParameters& md = s.afm.interaction.contact;
-  r.number("tip", "radius", md.radius);
-  r.number("tip", "youngs_modulus", md.tip.youngs_modulus);
-  r.number("tip", "poisson", md.tip.poisson);
-  r.number("tip", "work_of_adhesion", md.work_of_adhesion);
-  r.number("tip", "z0", md.z0);
-  r.number("sample", "youngs_modulus", md.sample.youngs_modulus);
-  r.number("sample", "poisson", md.sample.poisson);
+  r.numbers("tip", {{"radius", &md.radius},
+                    {"youngs_modulus", &md.tip.youngs_modulus},
+                    {"poisson", &md.tip.poisson},
+                    {"work_of_adhesion", &md.work_of_adhesion},
+                    {"z0", &md.z0}});
+  r.numbers("sample", {{"youngs_modulus", &md.sample.youngs_modulus}, {"poisson", &md.sample.poisson}});
 
   r.boolean("forces", "van_der_waals", s.afm.interaction.van_der_waals);
   r.number("forces", "hamaker", s.afm.interaction.hamaker);
@@ -159,10 +164,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
   r.number("forces", "friction_coefficient", s.afm.interaction.friction_coefficient);
 
   physics::CantileverParameters& cl = s.afm.cantilever;
-  r.number("cantilever", "length", cl.length);
-  r.number("cantilever", "width", cl.width);
-  r.number("cantilever", "thickness", cl.thickness);
-  r.number("cantilever", "tip_height", cl.tip_height);
+  r.numbers("cantilever",
+            {{"length", &cl.length}, {"width", &cl.width}, {"thickness", &cl.thickness}, {"tip_height", &cl.tip_height}});
   r.number("cantilever", "kz", cl.kz);
   double tilt_deg = cl.tilt * 180.0 / M_PI;
   r.number("cantilever", "tilt_deg", tilt_deg);
@@ -180,12 +183,12 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
   r.string("master", "device", s.device);
   r.string("master", "spec", s.device_spec);
   r.string("master", "profile", s.profile.name);
-  r.number("master", "depth", s.profile.depth);
-  r.number("master", "approach_time", s.profile.approach_time);
-  r.number("master", "hold_time", s.profile.hold_time);
-  r.number("master", "retract_time", s.profile.retract_time);
-  r.number("master", "width", s.profile.width);
-  r.number("master", "period", s.profile.period);
+  r.numbers("master", {{"depth", &s.profile.depth},
+                       {"approach_time", &s.profile.approach_time},
+                       {"hold_time", &s.profile.hold_time},
+                       {"retract_time", &s.profile.retract_time},
+                       {"width", &s.profile.width},
+                       {"period", &s.profile.period}});
   r.integer("master", "cycles", s.profile.cycles);
 
   std::string arch = "position-force";
@@ -200,10 +203,10 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
   r.number("loop", "max_substep", s.max_substep);
   r.integer("loop", "seed", s.afm.seed);
 
-  r.number("touch_xy", "height", c.touch_xy.height);
-  r.number("touch_xy", "offset", c.touch_xy.offset);
-  r.number("touch_xy", "travel", c.touch_xy.travel);
-  r.number("touch_xy", "period", c.touch_xy.period);
+  r.numbers("touch_xy", {{"height", &c.touch_xy.height},
+                         {"offset", &c.touch_xy.offset},
+                         {"travel", &c.touch_xy.travel},
+                         {"period", &c.touch_xy.period}});
 
   r.integer("render", "width", c.render.width);
   r.integer("render", "height", c.render.height);

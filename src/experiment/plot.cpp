@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <plplot/plplot.h>
@@ -45,6 +46,9 @@ void panel(const std::vector<PLFLT>& t, const std::vector<std::vector<PLFLT>>& y
 
 void plot_force_figure(const std::vector<TraceRow>& rows, const ForcePlot& plot, const std::filesystem::path& path) {
   if (rows.size() < 2) throw InvalidParameter("trace", static_cast<double>(rows.size()), "needs at least 2 rows to plot");
+  // PLplot ends the process when it cannot open its output: the file is
+  // made here first, so that a bad path is an error, not an exit.
+  if (!std::ofstream(path, std::ios::binary | std::ios::trunc)) throw FileError(path.string(), "cannot be written");
   // Decimate to at most ~4000 points per curve: more does not show at this size.
   const std::size_t stride = std::max<std::size_t>(1, rows.size() / 4000);
   std::vector<PLFLT> t;

@@ -61,6 +61,14 @@ void write_json(const nlohmann::json& doc, const std::filesystem::path& path) {
   if (!f) throw FileError(path.string(), "write failed");
 }
 
+// A run's files in `out`: trace.csv, summary.json and force.png.
+void write_outputs(const std::vector<TraceRow>& trace, const nlohmann::json& summary, const ForcePlot& plot,
+                   const std::filesystem::path& out) {
+  write_trace_csv(trace, out / "trace.csv");
+  write_json(summary, out / "summary.json");
+  plot_force_figure(trace, plot, out / "force.png");
+}
+
 // First g in the scan where the equilibrium g = g0 + c f(g) turns unstable
 // (1 - c f'(g) <= 0); `g_end` when none does before the branch ends.
 double instability(const slave::TipInteraction& ti, bool attached, double c, double g_from, double g_to) {
@@ -124,8 +132,8 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
     was = row.contact;
   }
   if (!out.empty()) {
-    write_trace_csv(r.trace, out / "trace.csv");
-    write_json({{"pull_off_N", r.pull_off_N},
+    write_outputs(r.trace,
+                  {{"pull_off_N", r.pull_off_N},
                 {"max_repulsive_N", r.max_repulsive_N},
                 {"jump_in_separation_m", r.jump_in_separation_m},
                 {"jump_off_separation_m", r.jump_off_separation_m},
@@ -138,9 +146,7 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
                                {"pull_off_N", r.predicted.pull_off_force},
                                {"compliance_m_per_N", r.predicted.compliance}}},
                 {"config", config.source}},
-               out / "summary.json");
-    plot_force_figure(r.trace, {"z-direction touch (Fig. 8): master approach, contact, retract", {1}, {2}},
-                      out / "force.png");
+                  {"z-direction touch (Fig. 8): master approach, contact, retract", {1}, {2}}, out);
   }
   return r;
 }
@@ -182,14 +188,12 @@ TouchXyResult run_touch_xy(const ExperimentConfig& config, const std::filesystem
     if (row.contact) ++r.contact_ticks;
   }
   if (!out.empty()) {
-    write_trace_csv(r.trace, out / "trace.csv");
-    write_json({{"fx_min_N", r.fx_min_N}, {"fx_max_N", r.fx_max_N}, {"fy_min_N", r.fy_min_N},
+    write_outputs(r.trace,
+                  {{"fx_min_N", r.fx_min_N}, {"fx_max_N", r.fx_max_N}, {"fy_min_N", r.fy_min_N},
                 {"fy_max_N", r.fy_max_N}, {"fz_min_N", r.fz_min_N}, {"fz_max_N", r.fz_max_N},
                 {"contact_ticks", r.contact_ticks}, {"ticks", r.trace.size()},
                 {"start_m", {r.start_S.x(), r.start_S.y(), r.start_S.z()}}, {"config", config.source}},
-               out / "summary.json");
-    plot_force_figure(r.trace, {"x-y direction touch (Fig. 9): the tip moved into a feature's flank and back", {0}, {0, 1, 2}},
-                      out / "force.png");
+                  {"x-y direction touch (Fig. 9): the tip moved into a feature's flank and back", {0}, {0, 1, 2}}, out);
   }
   return r;
 }

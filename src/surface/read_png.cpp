@@ -46,8 +46,11 @@ struct PngImage {
   int bit_depth = 0, color_type = 0;
 };
 
-// Step 1: header only. Returns false (message in in->error) on failure.
-bool png_header(PngInput* in, PngImage* img) {
+// One pass over the PNG: its header into `img`, and with `rows` (already
+// sized by the caller: height pointers into one buffer) its pixels as
+// big-endian 16-bit or 8-bit gray. Returns false (message in in->error) on
+// failure. The caller reads the header first, so that it can size `rows`.
+bool png_read(PngInput* in, PngImage* img, png_bytep* rows) {
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, in, on_error, on_warning);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -62,28 +65,13 @@ bool png_header(PngInput* in, PngImage* img) {
   img->height = png_get_image_height(png, info);
   img->bit_depth = png_get_bit_depth(png, info);
   img->color_type = png_get_color_type(png, info);
-  png_destroy_read_struct(&png, &info, nullptr);
-  return true;
-}
-
-// Step 2: the pixels, as big-endian 16-bit or 8-bit gray, into `rows`
-// (already sized by the caller: height pointers into one buffer).
-bool png_pixels(PngInput* in, png_bytep* rows) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, in, on_error, on_warning);
-  if (png == nullptr) return false;
-  png_infop info = png_create_info_struct(png);
-  if (info == nullptr || setjmp(png_jmpbuf(png))) {
-    png_destroy_read_struct(&png, &info, nullptr);
-    return false;
+  if (rows != nullptr) {
+    if (img->bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+    png_set_strip_alpha(png);
+    png_read_update_info(png, info);
+    png_read_image(png, rows);
+    png_read_end(png, nullptr);
   }
-  png_set_read_fn(png, in, on_read);
-  png_set_user_limits(png, 1u << 20, 1u << 20);
-  png_read_info(png, info);
-  if (png_get_bit_depth(png, info) < 8) png_set_expand_gray_1_2_4_to_8(png);
-  png_set_strip_alpha(png);
-  png_read_update_info(png, info);
-  png_read_image(png, rows);
-  png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
   return true;
 }
@@ -139,7 +127,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
   if (detect_png(bytes) == 0) fail("no PNG signature");
   PngInput in{bytes.data(), bytes.size(), 0, {}};
   PngImage img;
-  if (!png_header(&in, &img)) fail(in.error[0] != 0 ? in.error : "cannot read the PNG header");
+  if (!png_read(&in, &img, nullptr)) fail(in.error[0] != 0 ? in.error : "cannot read the PNG header");
   if (img.color_type != PNG_COLOR_TYPE_GRAY && img.color_type != PNG_COLOR_TYPE_GRAY_ALPHA) {
     fail(fmt::format("colour type {} is not grayscale: a height map must be a gray PNG", img.color_type));
   }
@@ -152,7 +140,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
   for (std::size_t r = 0; r < h; ++r) rows[r] = pixels.data() + r * stride;
   in.pos = 0;
   in.error[0] = 0;
-  if (!png_pixels(&in, rows.data())) fail(in.error[0] != 0 ? in.error : "cannot read the PNG pixels");
+  if (!png_read(&in, &img, rows.data())) fail(in.error[0] != 0 ? in.error : "cannot read the PNG pixels");
 
   HeightMap m;
   m.title = "PNG";

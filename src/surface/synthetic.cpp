@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <fmt/format.h>
@@ -170,15 +171,19 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
     std::size_t* size = nullptr;
     std::uint64_t* seed = nullptr;
   };
-  auto apply = [&](std::initializer_list<Field> fields) {
+  // Every generator has the grid's four fields, then its own.
+  auto apply = [&](auto& p, std::initializer_list<Field> own) {
+    const Field grid[] = {{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal}};
+    const std::span<const Field> lists[] = {grid, std::span<const Field>(own.begin(), own.size())};
     for (const auto& [key, text] : params) {
       const Field* f = nullptr;
-      for (const auto& cand : fields) {
-        if (cand.key == key) f = &cand;
-      }
+      for (const auto& fields : lists)
+        for (const auto& cand : fields)
+          if (cand.key == key) f = &cand;
       if (f == nullptr) {
         std::string keys;
-        for (const auto& cand : fields) keys += fmt::format("{}{}", keys.empty() ? "" : ", ", cand.key);
+        for (const auto& fields : lists)
+          for (const auto& cand : fields) keys += fmt::format("{}{}", keys.empty() ? "" : ", ", cand.key);
         throw InvalidParameter(key, text, fmt::format("unknown parameter of synthetic:{} (known: {})", name, keys));
       }
       const auto v = detail::parse_double(text);
@@ -193,27 +198,23 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
   };
   if (name == "tips") {
     TipsParams p;
-    apply({{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal},
-           {"height", &p.height}, {"pitch", &p.pitch}, {"half_angle", &p.half_angle}, {"apex_radius", &p.apex_radius}});
+    apply(p, {{"height", &p.height}, {"pitch", &p.pitch}, {"half_angle", &p.half_angle}, {"apex_radius", &p.apex_radius}});
     return make_tips(p);
   }
   if (name == "particles") {
     ParticlesParams p;
-    apply({{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal},
-           {"radius", &p.radius}, {"count", nullptr, &p.count}, {"seed", nullptr, nullptr, &p.seed}});
+    apply(p, {{"radius", &p.radius}, {"count", nullptr, &p.count}, {"seed", nullptr, nullptr, &p.seed}});
     return make_particles(p);
   }
   if (name == "steps") {
     StepsParams p;
-    apply({{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal},
-           {"step_height", &p.step_height}, {"terrace_width", &p.terrace_width}, {"angle", &p.angle},
-           {"edge_width", &p.edge_width}});
+    apply(p, {{"step_height", &p.step_height}, {"terrace_width", &p.terrace_width}, {"angle", &p.angle},
+              {"edge_width", &p.edge_width}});
     return make_steps(p);
   }
   if (name == "rough") {
     RoughParams p;
-    apply({{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal},
-           {"rms", &p.rms}, {"correlation_length", &p.correlation_length}, {"seed", nullptr, nullptr, &p.seed}});
+    apply(p, {{"rms", &p.rms}, {"correlation_length", &p.correlation_length}, {"seed", nullptr, nullptr, &p.seed}});
     return make_rough(p);
   }
   throw InvalidParameter("synthetic surface", name, "unknown generator (known: tips, particles, steps, rough)");

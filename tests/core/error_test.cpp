@@ -15,6 +15,14 @@ TEST(Error, InvalidParameterNamesParameterValueAndRule) {
   EXPECT_EQ(std::string(s.what()), "--branch = 'sideways': must be 'retract' or 'approach'");
 }
 
+TEST(Error, ARenamedParameterKeepsItsValueAndRule) {
+  const InvalidParameter e("tip_height", -3e-6, "must be > 0");
+  const InvalidParameter r = e.renamed("--tip-height");
+  EXPECT_EQ(r.parameter(), "--tip-height");
+  EXPECT_EQ(std::string(r.what()), "--tip-height = -3e-06: must be > 0");
+  EXPECT_EQ(std::string(r.renamed("h").what()), "h = -3e-06: must be > 0");
+}
+
 TEST(Error, FileAndFormatErrorsNameTheFile) {
   const FileError f("/data/scan.gwy", "No such file or directory");
   EXPECT_EQ(f.path(), "/data/scan.gwy");

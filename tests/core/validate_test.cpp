@@ -59,5 +59,21 @@ TEST(Validate, BoundariesOfOpenAndClosedIntervals) {
   EXPECT_THROW(require_non_negative("k", -1e-300), InvalidParameter);
 }
 
+TEST(Validate, EachAxisOfAVectorIsCheckedAndNamed) {
+  EXPECT_EQ(require_non_negative("kp", Vec3(1.0, 0.0, 2.0)), Vec3(1.0, 0.0, 2.0));
+  try {
+    require_non_negative("kp", Vec3(1.0, -1.0, 2.0));
+    FAIL() << "a negative y accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.parameter(), "kp.y");
+  }
+  try {
+    require_finite("stage p_min", Vec3(0.0, 0.0, std::nan("")));
+    FAIL() << "a NaN z accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_EQ(e.parameter(), "stage p_min.z");
+  }
+}
+
 }  // namespace
 }  // namespace telenano

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "telenano/core/error.hpp"
 #include "telenano/deformation/elastic_reference.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
 #include "telenano/physics/materials.hpp"
@@ -101,6 +102,71 @@ TEST(ContactDent, MaugisDugdaleLoadAndDepthAgree) {
   // Pulled apart beyond jump-off: no contact.
   const Dent gone = md_dent_at_depth(md, -10e-9);
   EXPECT_EQ(gone.contact_radius, 0.0);
+}
+
+// The request `telenano deform` makes: a table sample gives the Maugis-Dugdale
+// dent of that pair (w from the Hamaker constants, z0 = 0.3 nm), E and nu a
+// Hertz dent, and every bad field is named.
+TEST(ContactDent, ARequestChoosesTheModelItsSampleAllows) {
+  DentRequest r;
+  r.material = "polystyrene";
+  r.depth = 2e-9;
+  DentChoice c = choose_dent(r);
+  EXPECT_STREQ(c.model, "maugis-dugdale");
+  EXPECT_EQ(c.dent.contact_radius, md_dent_at_depth(md_contact("polystyrene"), 2e-9).contact_radius);
+  r.depth.reset();
+  r.load = 50e-9;
+  c = choose_dent(r);
+  EXPECT_EQ(c.dent.contact_radius, md_dent_at_load(md_contact("polystyrene"), 50e-9).contact_radius);
+
+  DentRequest h;
+  h.youngs_modulus = 3e9;
+  h.poisson = 0.34;
+  h.load = 50e-9;
+  c = choose_dent(h);
+  EXPECT_STREQ(c.model, "hertz");
+  const double es = physics::reduced_modulus(physics::material("Si").elastic(), {3e9, 0.34});
+  EXPECT_EQ(c.dent.depth, hertz_dent_at_load(50e-9, kR, es).depth);
+  DentRequest bare;
+  bare.depth = 1e-9;
+  EXPECT_EQ(choose_dent(bare).dent.contact_radius, std::sqrt(kR * 1e-9));
+
+  auto refused = [](DentRequest q) -> std::string {
+    try {
+      choose_dent(q);
+    } catch (const InvalidParameter& e) {
+      return e.parameter();
+    }
+    return "accepted";
+  };
+  DentRequest q = r;
+  q.radius = 0.0;
+  EXPECT_EQ(refused(q), "radius");
+  q = r;
+  q.material = "cheese";
+  EXPECT_EQ(refused(q), "material");
+  q = r;
+  q.tip_material = "cheese";
+  EXPECT_EQ(refused(q), "tip_material");
+  q = h;
+  q.poisson.reset();
+  EXPECT_EQ(refused(q), "poisson");
+  q = h;
+  q.poisson = 0.7;
+  EXPECT_EQ(refused(q), "poisson");
+  q = h;
+  q.material = "Si";
+  EXPECT_EQ(refused(q), "material");
+  q = bare;
+  q.depth.reset();
+  q.load = 1e-9;
+  EXPECT_EQ(refused(q), "load");  // a load needs a sample
+  q = r;
+  q.load = -1.0;  // below the pull-off
+  EXPECT_EQ(refused(q), "load");
+  q = r;
+  q.depth = 1e-9;  // both
+  EXPECT_EQ(refused(q), "depth");
 }
 
 }  // namespace

@@ -29,7 +29,13 @@ class InvalidParameter : public Error {
   // The parameter's name as the user wrote it (CLI flag or API argument).
   const std::string& parameter() const noexcept { return parameter_; }
 
+  // The same error under another name: what() then starts with `parameter`
+  // (a command line shows its flag where the library named its argument).
+  InvalidParameter renamed(std::string_view parameter) const;
+
  private:
+  struct Message {};
+  InvalidParameter(Message, std::string message, std::string_view parameter);
   std::string parameter_;
 };
 

@@ -13,6 +13,9 @@
 // paper's "with the same depth, soft surfaces give wider deformed areas".
 #pragma once
 
+#include <optional>
+#include <string>
+
 #include "telenano/physics/maugis_dugdale.hpp"
 
 namespace telenano::deformation {
@@ -38,5 +41,33 @@ Dent md_dent_at_load(const physics::MaugisDugdaleContact& contact, double load);
 // d0 below the jump-off indentation (or NaN) gives {0, 0}; beyond the model's
 // range it is clamped. Real-time safe.
 Dent md_dent_at_depth(const physics::MaugisDugdaleContact& contact, double depth) noexcept;
+
+// A dent asked for by its tip and sample, as `telenano deform` takes them.
+struct DentRequest {
+  double radius = 30e-9;                 // tip radius R [m] (the paper's Si tip)
+  std::string tip_material = "Si";       // physics::material() name
+  std::string material;                  // sample from the table: a Maugis-Dugdale dent
+  std::optional<double> youngs_modulus;  // or the sample's E [Pa] ...
+  std::optional<double> poisson;         // ... and nu [-]: a Hertz dent
+  std::optional<double> depth;           // the indentation d0 [m], or ...
+  std::optional<double> load;            // ... the load P [N] (needs the sample)
+};
+
+// The Lennard-Jones equilibrium distance of a table pair's Maugis-Dugdale
+// contact, z0 [m]: the paper's value for Si on Si (Sec. 4.2.2).
+inline constexpr double kTableZ0 = 0.3e-9;
+
+struct DentChoice {
+  Dent dent;
+  const char* model = "";  // "maugis-dugdale" or "hertz"
+};
+
+// The dent the contact mechanics gives: Maugis-Dugdale for a sample from the
+// materials table (work of adhesion from the pair's combined Hamaker
+// constant, z0 = kTableZ0), Hertz for a sample given by E and nu, Hertz at
+// the depth when no sample is given. Throws InvalidParameter naming
+// "radius", "tip_material", "material", "youngs_modulus", "poisson", "depth"
+// or "load" (a load below the pull-off, a sample given twice or half).
+DentChoice choose_dent(const DentRequest& request);
 
 }  // namespace telenano::deformation
