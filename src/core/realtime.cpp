@@ -10,14 +10,6 @@
 namespace telenano {
 namespace {
 
-timespec to_timespec(Clock::time_point t) noexcept {
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ns / 1'000'000'000);
-  ts.tv_nsec = static_cast<long>(ns % 1'000'000'000);
-  return ts;
-}
-
 inline void cpu_relax() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
   __builtin_ia32_pause();
@@ -58,15 +50,21 @@ bool try_pin_to_cpu(int cpu) noexcept {
 
 bool try_lock_memory() noexcept { return mlockall(MCL_CURRENT | MCL_FUTURE) == 0; }
 
-void sleep_until_then_spin(Clock::time_point deadline, std::chrono::nanoseconds spin_margin) noexcept {
-  static_assert(Clock::is_steady);
-  const auto wake = deadline - spin_margin;
-  if (Clock::now() < wake) {
-    const timespec ts = to_timespec(wake);
-    // EINTR (a signal) just returns early; the spin below still ends on time.
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
+int sleep_until_ns(std::int64_t t_ns) noexcept {
+  const timespec ts{static_cast<time_t>(t_ns / 1'000'000'000), static_cast<long>(t_ns % 1'000'000'000)};
+  // clock_nanosleep returns the error number itself (errno is not set).
+  int rc = 0;
+  while ((rc = clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr)) == EINTR) {
   }
+  return rc;
+}
+
+void sleep_until_then_spin(Clock::time_point deadline, std::chrono::nanoseconds spin_margin) noexcept {
+  static_assert(Clock::is_steady);  // Clock is CLOCK_MONOTONIC, the clock sleep_until_ns sleeps on
+  const auto wake = deadline - spin_margin;
+  // The spin below ends on time whatever the sleep returned.
+  if (Clock::now() < wake)
+    (void)sleep_until_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(wake.time_since_epoch()).count());
   while (Clock::now() < deadline) cpu_relax();
 }
 

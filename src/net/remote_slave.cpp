@@ -1,7 +1,6 @@
 #include "telenano/net/remote_slave.hpp"
 
 #include <sys/prctl.h>
-#include <time.h>
 
 #include <chrono>
 #include <cmath>
@@ -35,12 +34,6 @@ const RemoteSlaveParams& checked(const RemoteSlaveParams& p) {
 
 bool finite(const control::StageCommand& c) noexcept {
   return c.p_ST_ref.allFinite() && c.v_ST_ref.allFinite() && c.u_S.allFinite();
-}
-
-void sleep_until_ns(std::int64_t t_ns) noexcept {
-  timespec ts{static_cast<time_t>(t_ns / 1000000000), static_cast<long>(t_ns % 1000000000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
 }
 
 }  // namespace
@@ -216,11 +209,11 @@ void RemoteSlave::run() noexcept {
     // every millisecond for the requests and the link check.
     const std::int64_t due = last_produced + period;
     if (last_produced != 0 && now < due - lead) {
-      sleep_until_ns(due - lead);
+      (void)sleep_until_ns(due - lead);
     } else if (last_produced != 0 && now < due + period) {
-      sleep_until_ns(now + poll);
+      (void)sleep_until_ns(now + poll);
     } else {
-      sleep_until_ns(now + 1000000);
+      (void)sleep_until_ns(now + 1000000);
     }
   }
 }

@@ -2,7 +2,12 @@
 
 #include <sys/syscall.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdint>
+#include <future>
+#include <memory>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -37,6 +42,33 @@ TEST(Realtime, SleepsOnlyUntilTheSpinMargin) {
     sleep_until_then_spin(Clock::now() + 10ms, 50us);
   });
   EXPECT_EQ(future.forbidden, SYS_clock_nanosleep);
+}
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+TEST(Realtime, SleepUntilNsReachesTheTime) {
+  const std::int64_t t = now_ns() + 2'000'000;
+  EXPECT_EQ(sleep_until_ns(t), 0);
+  EXPECT_GE(now_ns(), t);
+  EXPECT_EQ(sleep_until_ns(now_ns() - 1'000'000), 0);  // passed: returns at once
+}
+
+// A time clock_nanosleep refuses returns its error instead of retrying for
+// ever. The call runs on a detached thread so that a regression fails the
+// test instead of hanging it.
+int sleep_until_ns_within(std::int64_t t_ns, std::chrono::seconds limit) {
+  auto done = std::make_shared<std::promise<int>>();
+  std::future<int> result = done->get_future();
+  std::thread([done, t_ns] { done->set_value(sleep_until_ns(t_ns)); }).detach();
+  if (result.wait_for(limit) != std::future_status::ready) return -1;
+  return result.get();
+}
+
+TEST(Realtime, SleepUntilNsReturnsOnAnInvalidTime) {
+  EXPECT_EQ(sleep_until_ns_within(-1, 5s), EINVAL);
+  EXPECT_EQ(sleep_until_ns_within(-3'000'000'000, 5s), EINVAL);
 }
 
 TEST(Realtime, WaitingAllocatesNothing) {

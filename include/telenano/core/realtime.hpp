@@ -10,6 +10,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 
 namespace telenano {
 
@@ -34,6 +35,13 @@ bool try_pin_to_cpu(int cpu) noexcept;
 // cannot take a page fault on a swapped-out page. Returns false when not
 // permitted. Not real-time safe; call once at setup.
 bool try_lock_memory() noexcept;
+
+// Sleeps until `t_ns` on CLOCK_MONOTONIC [ns] (absolute clock_nanosleep; a
+// signal's EINTR sleeps on). Returns 0 once the time is reached (at once when
+// it has passed), or the error clock_nanosleep gave for a time it refuses
+// (EINVAL for a negative one) without sleeping: a bad time never hangs the
+// caller. Real-time safe: no allocation, no lock, one system call.
+int sleep_until_ns(std::int64_t t_ns) noexcept;
 
 // Blocks until `deadline`: sleeps (absolute clock_nanosleep) until
 // `deadline - spin_margin`, then spins. Returns immediately when the deadline
