@@ -1,17 +1,14 @@
 #include "telenano/net/slave_station.hpp"
 
 #include <sys/prctl.h>
-#include <time.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
-#include "telenano/runtime/periodic_loop.hpp"
 
 namespace telenano::net {
 
@@ -19,12 +16,6 @@ namespace {
 
 std::int64_t ns_between(Clock::time_point a, Clock::time_point b) noexcept {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
-}
-
-void sleep_until_ns(std::int64_t t_ns) noexcept {
-  timespec ts{static_cast<time_t>(t_ns / 1000000000), static_cast<long>(t_ns % 1000000000)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) != 0) {
-  }
 }
 
 const SlaveStationParams& checked(const SlaveStationParams& p) {
@@ -125,24 +116,48 @@ SlaveStation::~SlaveStation() {
 }
 
 void SlaveStation::start() {
-  if (running_.load(std::memory_order_acquire) || loop_thread_.joinable() || network_thread_.joinable())
-    throw Error("slave station: already running");
+  if (loop_.active() || network_thread_.joinable()) throw Error("slave station: already running");
+  const runtime::SessionParams& sp = params_.stack.session;
+  runtime::RealtimeLoopParams lp;
+  lp.rate_hz = sp.rate_hz;
+  lp.realtime = sp.realtime;
+  lp.priority = sp.priority;
+  // Only a CPU named explicitly: a master on the same machine pins its own
+  // haptic thread to the last CPU, and two spinning SCHED_FIFO loops on one
+  // CPU would delay each other by a whole spin margin.
+  lp.cpu = sp.cpu >= 0 ? sp.cpu : runtime::kNoPinning;
+  // The automatic margin is the Session's for a haptic loop, less for the
+  // station: its jitter never reaches a hand (the instrument advances a fixed
+  // step per tick), and a master, a viewer and their network threads often
+  // share the machine's cores with it.
+  lp.spin_margin = sp.spin_margin == runtime::kAutoSpinMargin ? std::min(50e-6, 0.5 * period_) : sp.spin_margin;
+  lp.duration = sp.duration;
   stop_.store(false, std::memory_order_relaxed);
-  running_.store(true, std::memory_order_release);
   network_thread_ = std::thread([this] { run_network(); });
-  loop_thread_ = std::thread([this] { run_loop(); });
+  try {
+    loop_.start(lp, loop_stats_, tick_, [this]() noexcept {
+      tick();
+      // A stop request normally ends the loop before its next tick; this
+      // catches one that came before the loop started.
+      return !stop_requested_by_master_.load(std::memory_order_acquire);
+    });
+  } catch (...) {
+    stop_.store(true, std::memory_order_release);
+    network_thread_.join();
+    throw;
+  }
 }
 
 void SlaveStation::stop() noexcept {
   stop_.store(true, std::memory_order_release);
+  loop_.request_stop();
   wait();
 }
 
 void SlaveStation::wait() noexcept {
-  if (loop_thread_.joinable()) loop_thread_.join();
+  loop_.join();
   stop_.store(true, std::memory_order_release);  // the loop ended: so does the network thread
   if (network_thread_.joinable()) network_thread_.join();
-  running_.store(false, std::memory_order_release);
 }
 
 void SlaveStation::fill_state(StateMessage& s) noexcept {
@@ -219,36 +234,6 @@ void SlaveStation::tick() noexcept {
   ticks_.store(tick_, std::memory_order_release);
 }
 
-void SlaveStation::run_loop() noexcept {
-  const runtime::SessionParams& sp = params_.stack.session;
-  if (sp.realtime) {
-    realtime_granted_.store(try_make_realtime(sp.priority), std::memory_order_relaxed);
-    // Only a CPU named explicitly: a master on the same machine pins its own
-    // haptic thread to the last CPU, and two spinning SCHED_FIFO loops on one
-    // CPU would delay each other by a whole spin margin.
-    if (sp.cpu >= 0) (void)try_pin_to_cpu(sp.cpu);
-  }
-  const auto period = std::chrono::nanoseconds(std::llround(period_ * 1e9));
-  // The automatic margin is the Session's for a haptic loop, less for the
-  // station: its jitter never reaches a hand (the instrument advances a fixed
-  // step per tick), and a master, a viewer and their network threads often
-  // share the machine's cores with it.
-  const double spin = sp.spin_margin == runtime::kAutoSpinMargin ? std::min(50e-6, 0.5 * period_) : sp.spin_margin;
-  const auto margin = std::chrono::nanoseconds(std::llround(spin * 1e9));
-  const AllocationGuard guard;
-  runtime::run_periodic(
-      period, margin, loop_stats_,
-      [this] {
-        return !stop_.load(std::memory_order_acquire) && !stop_requested_by_master_.load(std::memory_order_acquire);
-      },
-      [&]() noexcept {
-        tick();
-        loop_allocations_.store(guard.count(), std::memory_order_relaxed);
-        return !(sp.duration > 0.0 && static_cast<double>(tick_) * period_ >= sp.duration - 0.5 * period_);
-      });
-  running_.store(false, std::memory_order_release);
-}
-
 bool SlaveStation::write_state(StateMessage& s, const CommandMessage* echo, std::int64_t received_ns) noexcept {
   std::lock_guard<std::mutex> lock(write_mutex_);
   s.header = make_header(kSampleFrame);
@@ -306,7 +291,7 @@ void SlaveStation::run_network() noexcept {
     next += period;
     std::int64_t now = monotonic_ns();
     if (next < now - period) next = now;  // fell behind: no burst to catch up
-    sleep_until_ns(next);
+    (void)sleep_until_ns(next);
     now = monotonic_ns();
     if (to_network_.has_new()) {
       const StateMessage& s = to_network_.read();
@@ -328,7 +313,10 @@ void SlaveStation::run_network() noexcept {
     }
     RequestMessage r;
     while (request_reader_->take(r)) {
-      if (r.code == RequestCode::kStop) stop_requested_by_master_.store(true, std::memory_order_release);
+      if (r.code == RequestCode::kStop) {
+        stop_requested_by_master_.store(true, std::memory_order_release);
+        loop_.request_stop();
+      }
       if (r.code == RequestCode::kClearFault) (void)requests_.push(RequestCode::kClearFault);
       // Only the master followed may end its own session.
       if (r.code == RequestCode::kRelease && r.session == validator_.session()) {

@@ -7,12 +7,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <thread>
 
-#include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
 #include "telenano/core/validate.hpp"
-#include "telenano/runtime/periodic_loop.hpp"
 
 namespace telenano::runtime {
 
@@ -66,50 +65,30 @@ Session::Session(const SessionParts& parts, const SessionParams& params)
 Session::~Session() { stop(); }
 
 void Session::start() {
-  if (running_.load(std::memory_order_acquire) || thread_.joinable())
-    throw Error("session: the haptic thread is already running");
+  if (loop_.active()) throw Error("session: the haptic thread is already running");
   if (params_.lock_memory) (void)try_lock_memory();
-  stop_requested_.store(false, std::memory_order_relaxed);
-  running_.store(true, std::memory_order_release);
-  thread_ = std::thread([this] { run(); });
+  RealtimeLoopParams lp;
+  lp.rate_hz = params_.rate_hz;
+  lp.realtime = params_.realtime;
+  lp.priority = params_.priority;
+  lp.cpu = params_.cpu;
+  lp.spin_margin = spin_margin();
+  lp.duration = params_.duration;
+  loop_.start(lp, stats_, tick_, [this]() noexcept {
+    tick();
+    return !(params_.stop_when_device_finishes && last_device_status_ == master::DeviceStatus::kFinished);
+  });
 }
 
-void Session::stop() noexcept {
-  stop_requested_.store(true, std::memory_order_release);
-  wait();
-}
+void Session::stop() noexcept { loop_.stop(); }
 
-void Session::wait() noexcept {
-  if (thread_.joinable()) thread_.join();
-  running_.store(false, std::memory_order_release);
-}
+void Session::wait() noexcept { loop_.join(); }
 
 double spin_margin_for(const SessionParams& p) noexcept {
   return p.spin_margin == kAutoSpinMargin ? std::min(200e-6, 0.5 / p.rate_hz) : p.spin_margin;
 }
 
 double Session::spin_margin() const noexcept { return spin_margin_for(params_); }
-
-void Session::run() noexcept {
-  if (params_.realtime) {
-    realtime_granted_.store(try_make_realtime(params_.priority), std::memory_order_relaxed);
-    const int cpu = params_.cpu == kLastCpu ? last_allowed_cpu() : params_.cpu;
-    if (cpu >= 0 && try_pin_to_cpu(cpu)) pinned_cpu_.store(cpu, std::memory_order_relaxed);
-  }
-  const auto period = std::chrono::nanoseconds(std::llround(period_ * 1e9));
-  const auto margin = std::chrono::nanoseconds(std::llround(spin_margin() * 1e9));
-  const AllocationGuard guard;
-  run_periodic(
-      period, margin, stats_, [this] { return !stop_requested_.load(std::memory_order_acquire); },
-      [&]() noexcept {
-        tick();
-        thread_allocations_.store(guard.count(), std::memory_order_relaxed);
-        if (params_.duration > 0.0 && static_cast<double>(tick_) * period_ >= params_.duration - 0.5 * period_)
-          return false;
-        return !(params_.stop_when_device_finishes && last_device_status_ == master::DeviceStatus::kFinished);
-      });
-  running_.store(false, std::memory_order_release);
-}
 
 void Session::apply_commands() noexcept {
   SessionCommand c;

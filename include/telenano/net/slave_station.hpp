@@ -41,6 +41,7 @@
 #include "telenano/net/link_monitor.hpp"
 #include "telenano/net/messages.hpp"
 #include "telenano/runtime/loop_stats.hpp"
+#include "telenano/runtime/realtime_loop.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 #include "telenano/surface/height_map.hpp"
@@ -96,8 +97,8 @@ class SlaveStation {
   void stop() noexcept;
   // Setup: blocks until the loop ends by itself (duration, a stop request) or stop().
   void wait() noexcept;
-  bool running() const noexcept { return running_.load(std::memory_order_acquire); }
-  bool realtime_granted() const noexcept { return realtime_granted_.load(std::memory_order_relaxed); }
+  bool running() const noexcept { return loop_.running(); }
+  bool realtime_granted() const noexcept { return loop_.realtime_granted(); }
 
   // Real-time: one loop tick by hand, without the thread (tests). Not while running.
   void tick() noexcept;
@@ -108,7 +109,7 @@ class SlaveStation {
   const runtime::LoopStats& loop_stats() const noexcept { return loop_stats_; }
   // Heap allocations the loop thread made in its ticks (counted only when the
   // test allocation hook is linked; core/alloc_guard.hpp).
-  std::uint64_t loop_allocations() const noexcept { return loop_allocations_.load(std::memory_order_relaxed); }
+  std::uint64_t loop_allocations() const noexcept { return loop_.allocations(); }
   const LinkMonitor& link() const noexcept { return monitor_; }
   std::uint64_t session() const noexcept { return session_; }
   // Not while running: the instrument itself.
@@ -121,7 +122,6 @@ class SlaveStation {
     std::uint64_t count = 0;  // 1, 2, ... per valid command
   };
   void on_command() noexcept;
-  void run_loop() noexcept;
   void run_network() noexcept;
   void fill_state(StateMessage& s) noexcept;
   bool write_state(StateMessage& s, const CommandMessage* echo, std::int64_t received_ns) noexcept;
@@ -152,7 +152,6 @@ class SlaveStation {
   bool release_pending_ = false;       // the master followed announced its end
   std::atomic<std::uint64_t> rejected_by_instrument_{0}, stage_clamps_{0}, rate_limits_{0};
   std::atomic<std::uint8_t> fault_{0};
-  std::atomic<std::uint64_t> loop_allocations_{0};
 
   TripleBuffer<Applied> commands_;          // listener -> loop
   TripleBuffer<StateMessage> to_listener_;  // loop -> listener (answers)
@@ -178,10 +177,11 @@ class SlaveStation {
   std::atomic<Reader<CommandMessage>*> listening_{nullptr};
 
   runtime::LoopStats loop_stats_;
-  std::thread loop_thread_, network_thread_;
-  std::atomic<bool> running_{false}, stop_{false}, realtime_granted_{false};
+  std::thread network_thread_;
+  std::atomic<bool> stop_{false};  // ends the network thread
   std::atomic<bool> stats_holding_{true};
   std::atomic<std::uint64_t> ticks_{0};
+  runtime::RealtimeLoop loop_;  // the station loop's thread; last, so that it stops first
 };
 
 }  // namespace telenano::net

@@ -1,5 +1,5 @@
-// The timing of a real-time loop, shared by the haptic Session and the slave
-// station: ticks on absolute deadlines one period apart, each waited for by
+// The timing of a real-time loop, which RealtimeLoop (realtime_loop.hpp)
+// runs for the haptic Session and the slave station: ticks on absolute deadlines one period apart, each waited for by
 // sleeping until `margin` before it and spinning the rest
 // (core/realtime.hpp), with the lateness and period error of every tick in
 // `stats` (LoopComponent::kLateness, kPeriodError). A tick that ends more than

@@ -31,7 +31,6 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <thread>
 
 #include "telenano/control/bilateral_controller.hpp"
 #include "telenano/core/spsc_ring.hpp"
@@ -40,14 +39,13 @@
 #include "telenano/master/haptic_device.hpp"
 #include "telenano/runtime/deferred_marks.hpp"
 #include "telenano/runtime/loop_stats.hpp"
+#include "telenano/runtime/realtime_loop.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/slave/slave.hpp"
 
 namespace telenano::runtime {
 
 inline constexpr double kAutoSpinMargin = -1.0;
-inline constexpr int kLastCpu = -2;
-inline constexpr int kNoPinning = -1;
 
 struct SessionParams {
   double rate_hz = 1000.0;             // haptic rate [Hz], in [100, 20000] (the paper: 1 kHz)
@@ -136,11 +134,11 @@ class Session {
   void stop() noexcept;
   // Setup: blocks until the thread ends by itself (duration, device finished) or stop().
   void wait() noexcept;
-  bool running() const noexcept { return running_.load(std::memory_order_acquire); }
+  bool running() const noexcept { return loop_.running(); }
   // Whether the haptic thread got SCHED_FIFO.
-  bool realtime_granted() const noexcept { return realtime_granted_.load(std::memory_order_relaxed); }
+  bool realtime_granted() const noexcept { return loop_.realtime_granted(); }
   // The CPU the haptic thread was pinned to, -1 when it was not.
-  int pinned_cpu() const noexcept { return pinned_cpu_.load(std::memory_order_relaxed); }
+  int pinned_cpu() const noexcept { return loop_.pinned_cpu(); }
   // The spin margin in use [s] (kAutoSpinMargin resolved).
   double spin_margin() const noexcept;
 
@@ -171,12 +169,9 @@ class Session {
   std::uint64_t dropped_deformations() const noexcept { return dropped_deformations_.load(std::memory_order_relaxed); }
   // Heap allocations made by the haptic thread inside its ticks (counted only
   // when the test allocation hook is linked; see core/alloc_guard.hpp).
-  std::uint64_t haptic_thread_allocations() const noexcept {
-    return thread_allocations_.load(std::memory_order_relaxed);
-  }
+  std::uint64_t haptic_thread_allocations() const noexcept { return loop_.allocations(); }
 
  private:
-  void run() noexcept;
   void apply_commands() noexcept;
   void publish(double t, const master::DeviceState& device, master::DeviceStatus device_status,
                const control::ControlOutput& out, control::ControlStatus status) noexcept;
@@ -206,14 +201,8 @@ class Session {
   std::atomic<bool> detach_requested_{false};
   std::atomic<std::uint64_t> tick_count_{0};
   std::atomic<std::uint64_t> dropped_deformations_{0};
-  std::atomic<std::uint64_t> thread_allocations_{0};
   LoopStats stats_;
-
-  std::thread thread_;
-  std::atomic<bool> running_{false};
-  std::atomic<bool> stop_requested_{false};
-  std::atomic<bool> realtime_granted_{false};
-  std::atomic<int> pinned_cpu_{-1};
+  RealtimeLoop loop_;  // the haptic thread; last, so that it stops before the rest goes
 };
 
 }  // namespace telenano::runtime
