@@ -32,9 +32,13 @@ Recorder::Recorder(const std::filesystem::path& path, const RecorderParams& para
     : path_(path), params_(params), samples_(params.sample_capacity), events_(params.event_capacity) {
   require_open_interval("flush_period", params_.flush_period, 0.0, 0.05 + 1e-12);
   require_positive("sample_rate", params_.sample_rate);
-  if (params_.description.size() >= recfmt::kDescriptionSize)
-    throw InvalidParameter("description", params_.description,
-                           "must be shorter than " + std::to_string(recfmt::kDescriptionSize) + " bytes");
+  recfmt::FileHeader fh;
+  fh.sample_rate = params_.sample_rate;
+  fh.created_unix_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  fh.description = params_.description;
+  unsigned char h[recfmt::kHeaderSize];
+  recfmt::encode_header(fh, h);  // checks the description before the file is made
   sample_buffer_.resize(samples_.capacity());
   event_buffer_.resize(events_.capacity() + 1);  // + the writer's own drop report
   staging_.resize(recfmt::kBlockHeaderSize + sample_buffer_.size() * sizeof(LoopSample) +
@@ -43,20 +47,6 @@ Recorder::Recorder(const std::filesystem::path& path, const RecorderParams& para
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw FileError(path_.string(), std::string("cannot create: ") + std::strerror(errno));
 
-  unsigned char h[recfmt::kHeaderSize] = {};
-  namespace hd = recfmt::header;
-  std::memcpy(h + hd::kMagicAt, recfmt::kMagic, sizeof(recfmt::kMagic));
-  detail::put<std::uint32_t>(h, hd::kVersionAt, recfmt::kVersion);
-  detail::put<std::uint32_t>(h, hd::kEndianAt, recfmt::kEndianTag);
-  detail::put<std::uint32_t>(h, hd::kHeaderSizeAt, static_cast<std::uint32_t>(recfmt::kHeaderSize));
-  detail::put<std::uint32_t>(h, hd::kSampleSizeAt, static_cast<std::uint32_t>(sizeof(LoopSample)));
-  detail::put<std::uint32_t>(h, hd::kEventSizeAt, static_cast<std::uint32_t>(sizeof(EventRecord)));
-  detail::put<double>(h, hd::kSampleRateAt, params_.sample_rate);
-  const auto now = std::chrono::system_clock::now().time_since_epoch();
-  detail::put<std::int64_t>(h, hd::kCreatedAt,
-                            std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
-  std::memcpy(h + hd::kDescriptionAt, params_.description.data(), params_.description.size());
-  detail::put<std::uint32_t>(h, hd::kCrcAt, recfmt::crc32(h, hd::kCrcAt));
   try {
     write_all(fd_, h, sizeof(h), path_.string());
   } catch (...) {

@@ -1,6 +1,11 @@
 #include "telenano/runtime/recorder_format.hpp"
 
 #include <array>
+#include <cstring>
+
+#include "byte_io.hpp"
+#include "telenano/core/error.hpp"
+#include "telenano/runtime/loop_sample.hpp"
 
 namespace telenano::runtime::recfmt {
 namespace {
@@ -21,6 +26,62 @@ std::uint32_t crc32(const void* data, std::size_t size, std::uint32_t crc) noexc
   crc = ~crc;
   for (std::size_t i = 0; i < size; ++i) crc = kTable[(crc ^ p[i]) & 0xFFu] ^ (crc >> 8);
   return ~crc;
+}
+
+namespace {
+constexpr const char* kFormat = "telenano session";
+}  // namespace
+
+void encode_header(const FileHeader& fh, unsigned char* out) {
+  if (fh.description.size() > kDescriptionMax)
+    throw InvalidParameter("description", fh.description,
+                           "must be shorter than " + std::to_string(kDescriptionSize) + " bytes");
+  namespace hd = header;
+  unsigned char* const h = out;
+  std::memset(h, 0, kHeaderSize);
+  std::memcpy(h + hd::kMagicAt, kMagic, sizeof(kMagic));
+  detail::put<std::uint32_t>(h, hd::kVersionAt, fh.version);
+  detail::put<std::uint32_t>(h, hd::kEndianAt, kEndianTag);
+  detail::put<std::uint32_t>(h, hd::kHeaderSizeAt, static_cast<std::uint32_t>(kHeaderSize));
+  detail::put<std::uint32_t>(h, hd::kSampleSizeAt, static_cast<std::uint32_t>(sizeof(LoopSample)));
+  detail::put<std::uint32_t>(h, hd::kEventSizeAt, static_cast<std::uint32_t>(sizeof(EventRecord)));
+  detail::put<double>(h, hd::kSampleRateAt, fh.sample_rate);
+  detail::put<std::int64_t>(h, hd::kCreatedAt, fh.created_unix_ns);
+  std::memcpy(h + hd::kDescriptionAt, fh.description.data(), fh.description.size());
+  detail::put<std::uint32_t>(h, hd::kCrcAt, crc32(h, hd::kCrcAt));
+}
+
+FileHeader decode_header(const unsigned char* h, std::size_t size, const std::string& file) {
+  namespace hd = header;
+  if (size < kHeaderSize)
+    throw FormatError(file, kFormat, "file shorter than the 256-byte header (" + std::to_string(size) + " bytes)");
+  if (std::memcmp(h + hd::kMagicAt, kMagic, sizeof(kMagic)) != 0)
+    throw FormatError(file, kFormat, "bad magic at offset 0: not a telenano session file");
+  if (detail::get<std::uint32_t>(h, hd::kCrcAt) != crc32(h, hd::kCrcAt))
+    throw FormatError(file, kFormat, "header CRC mismatch at offset 252: header damaged");
+  if (detail::get<std::uint32_t>(h, hd::kEndianAt) != kEndianTag)
+    throw FormatError(file, kFormat, "endianness tag at offset 12 does not match this machine");
+  FileHeader fh;
+  fh.version = detail::get<std::uint32_t>(h, hd::kVersionAt);
+  if (fh.version != kVersion)
+    throw FormatError(file, kFormat, "version " + std::to_string(fh.version) + " at offset 8 is not supported (expected 1)");
+  const auto header_size = detail::get<std::uint32_t>(h, hd::kHeaderSizeAt);
+  const auto sample_size = detail::get<std::uint32_t>(h, hd::kSampleSizeAt);
+  const auto event_size = detail::get<std::uint32_t>(h, hd::kEventSizeAt);
+  if (header_size != kHeaderSize || sample_size != sizeof(LoopSample) || event_size != sizeof(EventRecord))
+    throw FormatError(file, kFormat,
+                      "record sizes (header " + std::to_string(header_size) + ", sample " + std::to_string(sample_size) +
+                          ", event " + std::to_string(event_size) + ") do not match this build");
+  fh.sample_rate = detail::get<double>(h, hd::kSampleRateAt);
+  fh.created_unix_ns = detail::get<std::int64_t>(h, hd::kCreatedAt);
+  const char* desc = reinterpret_cast<const char*>(h + hd::kDescriptionAt);
+  fh.description.assign(desc, strnlen(desc, kDescriptionSize));
+  return fh;
+}
+
+std::string fit_description(std::string text) {
+  if (text.size() > kDescriptionMax) text.resize(kDescriptionMax);
+  return text;
 }
 
 }  // namespace telenano::runtime::recfmt

@@ -10,10 +10,6 @@
 
 namespace telenano::runtime {
 
-namespace {
-constexpr const char* kFormat = "telenano session";
-}
-
 bool looks_like_recording(const std::filesystem::path& path) noexcept {
   std::ifstream in(path, std::ios::binary);
   char magic[8] = {};
@@ -28,31 +24,12 @@ Recording read_recording(const std::filesystem::path& path) {
   if (in.bad()) throw FileError(path.string(), "read error");
   const std::string file = path.string();
 
-  namespace hd = recfmt::header;
-  if (bytes.size() < recfmt::kHeaderSize)
-    throw FormatError(file, kFormat, "file shorter than the 256-byte header (" + std::to_string(bytes.size()) + " bytes)");
-  const unsigned char* h = bytes.data();
-  if (std::memcmp(h + hd::kMagicAt, recfmt::kMagic, sizeof(recfmt::kMagic)) != 0)
-    throw FormatError(file, kFormat, "bad magic at offset 0: not a telenano session file");
-  if (detail::get<std::uint32_t>(h, hd::kCrcAt) != recfmt::crc32(h, hd::kCrcAt))
-    throw FormatError(file, kFormat, "header CRC mismatch at offset 252: header damaged");
-  if (detail::get<std::uint32_t>(h, hd::kEndianAt) != recfmt::kEndianTag)
-    throw FormatError(file, kFormat, "endianness tag at offset 12 does not match this machine");
+  const recfmt::FileHeader fh = recfmt::decode_header(bytes.data(), bytes.size(), file);
   Recording r;
-  r.version = detail::get<std::uint32_t>(h, hd::kVersionAt);
-  if (r.version != recfmt::kVersion)
-    throw FormatError(file, kFormat, "version " + std::to_string(r.version) + " at offset 8 is not supported (expected 1)");
-  const auto header_size = detail::get<std::uint32_t>(h, hd::kHeaderSizeAt);
-  const auto sample_size = detail::get<std::uint32_t>(h, hd::kSampleSizeAt);
-  const auto event_size = detail::get<std::uint32_t>(h, hd::kEventSizeAt);
-  if (header_size != recfmt::kHeaderSize || sample_size != sizeof(LoopSample) || event_size != sizeof(EventRecord))
-    throw FormatError(file, kFormat,
-                      "record sizes (header " + std::to_string(header_size) + ", sample " + std::to_string(sample_size) +
-                          ", event " + std::to_string(event_size) + ") do not match this build");
-  r.sample_rate = detail::get<double>(h, hd::kSampleRateAt);
-  r.created_unix_ns = detail::get<std::int64_t>(h, hd::kCreatedAt);
-  const char* desc = reinterpret_cast<const char*>(h + hd::kDescriptionAt);
-  r.description.assign(desc, strnlen(desc, recfmt::kDescriptionSize));
+  r.version = fh.version;
+  r.sample_rate = fh.sample_rate;
+  r.created_unix_ns = fh.created_unix_ns;
+  r.description = fh.description;
   r.file_bytes = bytes.size();
 
   namespace bk = recfmt::block;

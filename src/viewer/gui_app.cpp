@@ -12,6 +12,7 @@
 
 #include "image_texture.hpp"
 #include "telenano/core/error.hpp"
+#include "telenano/runtime/session_recording.hpp"
 #include "telenano/surface/write_gsf.hpp"
 #include "telenano/viewer/overlay.hpp"
 #include "telenano/viewer/stack_session.hpp"
@@ -140,15 +141,10 @@ bool GuiApp::apply(const GuiSettings& settings) {
 bool GuiApp::start_recording(const std::string& path) {
   if (session_ == nullptr || recorder_) return false;
   try {
-    runtime::RecorderParams rp;
-    rp.sample_rate = settings_.stack.session.rate_hz;
-    rp.description = external() ? fmt::format("telenano master gui: {} device {}", session_->remote(), settings_.stack.device)
-                                : fmt::format("telenano gui: surface {} device {}", settings_.stack.surface, settings_.stack.device);
-    rp.description.resize(std::min<std::size_t>(rp.description.size(), 200));
-    auto recorder = std::make_unique<runtime::Recorder>(path, rp);
-    recorder->start();
-    session_->session().attach_recorder(*recorder);
-    recorder_ = std::move(recorder);
+    recorder_ = runtime::start_recording(
+        session_->session(), path,
+        external() ? fmt::format("telenano master gui: {} device {}", session_->remote(), settings_.stack.device)
+                   : fmt::format("telenano gui: surface {} device {}", settings_.stack.surface, settings_.stack.device));
     return true;
   } catch (const Error& e) {
     error_ = e.what();

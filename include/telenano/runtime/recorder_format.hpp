@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 
 namespace telenano::runtime::recfmt {
 
@@ -20,6 +21,7 @@ inline constexpr std::uint32_t kVersion = 1;
 inline constexpr std::uint32_t kEndianTag = 0x01020304u;
 inline constexpr std::size_t kHeaderSize = 256;
 inline constexpr std::size_t kDescriptionSize = 204;  // bytes 48..251, NUL padded
+inline constexpr std::size_t kDescriptionMax = kDescriptionSize - 1;  // longest description [bytes], the NUL after it
 inline constexpr std::uint32_t kBlockMagic = 0x4B4C4254u;  // "TBLK" in file order
 inline constexpr std::size_t kBlockHeaderSize = 32;
 
@@ -49,6 +51,27 @@ inline constexpr std::size_t kPayloadCrcAt = 20;  // u32 CRC-32 of the payload
 inline constexpr std::size_t kReservedAt = 24;    // u32 0
 inline constexpr std::size_t kHeaderCrcAt = 28;   // u32 CRC-32 of bytes 0..27
 }  // namespace block
+
+// What the file header says beyond its fixed tags and sizes.
+struct FileHeader {
+  std::uint32_t version = kVersion;
+  double sample_rate = 0.0;          // nominal sample rate [Hz]
+  std::int64_t created_unix_ns = 0;  // creation time [ns since the Unix epoch]
+  std::string description;           // at most kDescriptionMax bytes
+};
+
+// The kHeaderSize bytes of `h` at `out`: magic, version, endianness tag,
+// record sizes of this build, the fields and the CRC. Throws
+// InvalidParameter "description" when the description is too long.
+void encode_header(const FileHeader& h, unsigned char* out);
+// Checks and reads the `size` bytes at `in` (the file's start). Throws
+// FormatError naming `file` and the field at fault: too short, bad magic,
+// header CRC mismatch (a damaged header), another endianness, an unknown
+// version, record sizes that are not this build's.
+FileHeader decode_header(const unsigned char* in, std::size_t size, const std::string& file);
+
+// `text` cut to the longest description a header holds (kDescriptionMax bytes).
+std::string fit_description(std::string text);
 
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, as zlib's crc32()).
 // `crc` continues a previous value (0 to start). Real-time safe.
