@@ -4,9 +4,11 @@
 
 #include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "dds_check.hpp"
 #include "telenano_msgs.h"
+#include "wire_fields.hpp"
 
 namespace telenano::net {
 
@@ -49,309 +51,109 @@ struct Scratch {
 using WireHeader = std_msgs_msg_dds__Header_;
 using WirePoint = geometry_msgs_msg_dds__Point_;
 using WireVector = geometry_msgs_msg_dds__Vector3_;
-using WireLink = telenano_msgs_msg_dds__LinkStamp_;
 
-void put(const Header& h, WireHeader& w, Scratch& s) {
-  // The plain header's frame_id may lack its NUL; the wire string may not.
-  std::memcpy(s.frame_id, h.frame_id, kFrameIdCapacity - 1);
-  s.frame_id[kFrameIdCapacity - 1] = '\0';
-  w.stamp.sec = h.sec;
-  w.stamp.nanosec = h.nanosec;
-  w.frame_id = s.frame_id;
+// What Put and Get do with a field that has no conversion of its own: a
+// nested struct walks its own list; an enum and its integer are cast; like
+// types are assigned. A pair of unlike types without a conversion does not compile.
+template <bool kToWire, class Convert, class P, class W>
+void convert(const Convert& c, P& p, W& w) {
+  if constexpr (requires { wire::fields(p, w, c); }) {
+    wire::fields(p, w, c);
+  } else {
+    using Plain = std::remove_const_t<P>;
+    using Sent = std::remove_const_t<W>;
+    static_assert(std::is_same_v<Plain, Sent> || std::is_enum_v<Plain>,
+                  "a plain field and its wire field differ in type: add a conversion to Put and Get");
+    if constexpr (kToWire) {
+      w = static_cast<Sent>(p);
+    } else {
+      p = static_cast<Plain>(w);
+    }
+  }
 }
-void get(const WireHeader& w, Header& h) {
-  h.sec = w.stamp.sec;
-  h.nanosec = w.stamp.nanosec;
-  std::memset(h.frame_id, 0, kFrameIdCapacity);
-  if (w.frame_id != nullptr) std::strncpy(h.frame_id, w.frame_id, kFrameIdCapacity - 1);
-}
-WirePoint point(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-WireVector vector(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 vec(const WirePoint& p) { return Vec3(p.x, p.y, p.z); }
-Vec3 vec(const WireVector& p) { return Vec3(p.x, p.y, p.z); }
-WireLink link(const LinkStamp& l) {
-  return {l.session, l.seq, l.sent_ns, l.echo_seq, l.echo_sent_ns, l.echo_dwell_ns};
-}
-LinkStamp link(const WireLink& l) {
-  return {l.session, l.seq, l.sent_ns, l.echo_seq, l.echo_sent_ns, l.echo_dwell_ns};
-}
-// DDS never hands out a null string for a received sample, but a local writer's could be.
-std::string str(const char* s) { return s != nullptr ? std::string(s) : std::string(); }
-char* cstr(const std::string& s) { return const_cast<char*>(s.c_str()); }
 
-// One message type's wire type, topic, QoS and conversions.
+// A field of a plain message into its wire sample (the writer's side).
+struct Put {
+  Scratch& scratch;
+
+  void operator()(const Header& h, WireHeader& w) const {
+    // The plain header's frame_id may lack its NUL; the wire string may not.
+    std::memcpy(scratch.frame_id, h.frame_id, kFrameIdCapacity - 1);
+    scratch.frame_id[kFrameIdCapacity - 1] = '\0';
+    w.stamp.sec = h.sec;
+    w.stamp.nanosec = h.nanosec;
+    w.frame_id = scratch.frame_id;
+  }
+  void operator()(const Vec3& v, WirePoint& w) const { w = {v.x(), v.y(), v.z()}; }
+  void operator()(const Vec3& v, WireVector& w) const { w = {v.x(), v.y(), v.z()}; }
+  // The sample points into the message's string, which outlives the write.
+  void operator()(const std::string& s, char*& w) const { w = const_cast<char*>(s.c_str()); }
+  template <class P, class W>
+  void operator()(const P& p, W& w) const {
+    convert<true>(*this, p, w);
+  }
+};
+
+// A field of a received wire sample into the plain message (the reader's side).
+struct Get {
+  void operator()(Header& h, const WireHeader& w) const {
+    h.sec = w.stamp.sec;
+    h.nanosec = w.stamp.nanosec;
+    std::memset(h.frame_id, 0, kFrameIdCapacity);
+    if (w.frame_id != nullptr) std::strncpy(h.frame_id, w.frame_id, kFrameIdCapacity - 1);
+  }
+  void operator()(Vec3& v, const WirePoint& w) const { v = Vec3(w.x, w.y, w.z); }
+  void operator()(Vec3& v, const WireVector& w) const { v = Vec3(w.x, w.y, w.z); }
+  // DDS never hands out a null string for a received sample, but a local writer's could be.
+  void operator()(std::string& s, char* const& w) const { s = w != nullptr ? std::string(w) : std::string(); }
+  // Any fault code but "none" is the latched probe fault (the only one there is).
+  void operator()(slave::SlaveFault& f, const std::uint8_t& w) const {
+    f = w == static_cast<std::uint8_t>(slave::SlaveFault::kNone) ? slave::SlaveFault::kNone
+                                                                  : slave::SlaveFault::kProbeBroken;
+  }
+  template <class P, class W>
+  void operator()(P& p, const W& w) const {
+    convert<false>(*this, p, w);
+  }
+};
+
+// One message type's wire type, topic and QoS; its fields are in wire_fields.hpp.
+template <class S, const dds_topic_descriptor_t* Desc, std::string TopicNames::*Topic, Qos Kind>
+struct WireOf {
+  using Sample = S;
+  static const dds_topic_descriptor_t* desc() { return Desc; }
+  static const std::string& topic(const TopicNames& t) { return t.*Topic; }
+  static constexpr Qos kQos = Kind;
+};
+
 template <class M>
 struct Wire;
-
 template <>
-struct Wire<CommandMessage> {
-  using Sample = telenano_msgs_msg_dds__StageCommand_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__StageCommand__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.stage_command; }
-  static constexpr Qos kQos = Qos::kStream;
-  static void put(const CommandMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.link = link(m.link);
-    w.position = point(m.command.p_ST_ref);
-    w.velocity = vector(m.command.v_ST_ref);
-    w.actuation = vector(m.command.u_S);
-    w.hold = m.command.hold;
-  }
-  static void get(const Sample& w, CommandMessage& m) {
-    net::get(w.header, m.header);
-    m.link = link(w.link);
-    m.command.p_ST_ref = vec(w.position);
-    m.command.v_ST_ref = vec(w.velocity);
-    m.command.u_S = vec(w.actuation);
-    m.command.hold = w.hold;
-  }
-};
-
+struct Wire<CommandMessage> : WireOf<telenano_msgs_msg_dds__StageCommand_, &telenano_msgs_msg_dds__StageCommand__desc,
+                                     &TopicNames::stage_command, Qos::kStream> {};
 template <>
-struct Wire<StateMessage> {
-  using Sample = telenano_msgs_msg_dds__SlaveState_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__SlaveState__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.slave_state; }
-  static constexpr Qos kQos = Qos::kStream;
-  static void put(const StateMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.link = link(m.link);
-    const slave::SlaveReading& r = m.reading;
-    w.t = r.t;
-    w.reading_sequence = r.sequence;
-    w.position = point(r.p_ST);
-    w.velocity = vector(r.v_ST);
-    w.force = vector(r.f_T_S);
-    w.bridge_voltage = r.bridge_voltage;
-    w.lateral_voltage = r.lateral_voltage;
-    w.deflection = r.deflection;
-    w.lateral_deflection = r.lateral_deflection;
-    w.in_contact = r.in_contact;
-    w.status_flags = m.status_flags;
-    w.fault = static_cast<std::uint8_t>(m.fault);
-    w.max_force = m.max_force;
-    w.peak_force = m.peak_force;
-    w.indenting = m.indenting;
-    w.contact_x = m.indentation.x0;
-    w.contact_y = m.indentation.y0;
-    w.depth = m.indentation.depth;
-    w.contact_radius = m.indentation.contact_radius;
-    w.holding = m.holding;
-    w.setpoint_age = m.setpoint_age;
-    w.commands_accepted = m.commands_accepted;
-    w.commands_rejected = m.commands_rejected;
-  }
-  static void get(const Sample& w, StateMessage& m) {
-    net::get(w.header, m.header);
-    m.link = link(w.link);
-    slave::SlaveReading& r = m.reading;
-    r.t = w.t;
-    r.sequence = w.reading_sequence;
-    r.p_ST = vec(w.position);
-    r.v_ST = vec(w.velocity);
-    r.f_T_S = vec(w.force);
-    r.bridge_voltage = w.bridge_voltage;
-    r.lateral_voltage = w.lateral_voltage;
-    r.deflection = w.deflection;
-    r.lateral_deflection = w.lateral_deflection;
-    r.in_contact = w.in_contact;
-    m.status_flags = w.status_flags;
-    m.fault = w.fault == static_cast<std::uint8_t>(slave::SlaveFault::kNone) ? slave::SlaveFault::kNone
-                                                                              : slave::SlaveFault::kProbeBroken;
-    m.max_force = w.max_force;
-    m.peak_force = w.peak_force;
-    m.indenting = w.indenting;
-    m.indentation = slave::TipIndentation{w.contact_x, w.contact_y, w.depth, w.contact_radius};
-    m.holding = w.holding;
-    m.setpoint_age = w.setpoint_age;
-    m.commands_accepted = w.commands_accepted;
-    m.commands_rejected = w.commands_rejected;
-  }
-};
-
+struct Wire<StateMessage> : WireOf<telenano_msgs_msg_dds__SlaveState_, &telenano_msgs_msg_dds__SlaveState__desc,
+                                   &TopicNames::slave_state, Qos::kStream> {};
 template <>
-struct Wire<StationConfigMessage> {
-  using Sample = telenano_msgs_msg_dds__StationConfig_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__StationConfig__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.slave_config; }
-  static constexpr Qos kQos = Qos::kConfig;
-  static void put(const StationConfigMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.session = m.session;
-    w.surface = cstr(m.surface);
-    w.surface_format = cstr(m.surface_format);
-    w.scan_xres = m.scan_xres;
-    w.scan_yres = m.scan_yres;
-    w.scan_xreal = m.scan_xreal;
-    w.scan_yreal = m.scan_yreal;
-    w.rate_hz = m.rate_hz;
-    w.substeps = m.substeps;
-    w.link_timeout = m.link_timeout;
-    w.range_min = point(m.range_min);
-    w.range_max = point(m.range_max);
-    w.max_speed = m.max_speed;
-    w.max_velocity = m.max_velocity;
-    w.max_actuation = m.max_actuation;
-    w.max_force = m.max_force;
-    w.start = point(m.start);
-    w.surface_channel = m.surface_channel;
-    w.kz = m.kz;
-    w.tip_radius = m.tip_radius;
-  }
-  static void get(const Sample& w, StationConfigMessage& m) {
-    net::get(w.header, m.header);
-    m.session = w.session;
-    m.surface = str(w.surface);
-    m.surface_format = str(w.surface_format);
-    m.scan_xres = w.scan_xres;
-    m.scan_yres = w.scan_yres;
-    m.scan_xreal = w.scan_xreal;
-    m.scan_yreal = w.scan_yreal;
-    m.rate_hz = w.rate_hz;
-    m.substeps = w.substeps;
-    m.link_timeout = w.link_timeout;
-    m.range_min = vec(w.range_min);
-    m.range_max = vec(w.range_max);
-    m.max_speed = w.max_speed;
-    m.max_velocity = w.max_velocity;
-    m.max_actuation = w.max_actuation;
-    m.max_force = w.max_force;
-    m.start = vec(w.start);
-    m.surface_channel = w.surface_channel;
-    m.kz = w.kz;
-    m.tip_radius = w.tip_radius;
-  }
-};
-
+struct Wire<StationConfigMessage>
+    : WireOf<telenano_msgs_msg_dds__StationConfig_, &telenano_msgs_msg_dds__StationConfig__desc,
+             &TopicNames::slave_config, Qos::kConfig> {};
 template <>
-struct Wire<RequestMessage> {
-  using Sample = telenano_msgs_msg_dds__StationRequest_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__StationRequest__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.request; }
-  static constexpr Qos kQos = Qos::kRequest;
-  static void put(const RequestMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.session = m.session;
-    w.seq = m.seq;
-    w.code = static_cast<std::uint32_t>(m.code);
-  }
-  static void get(const Sample& w, RequestMessage& m) {
-    net::get(w.header, m.header);
-    m.session = w.session;
-    m.seq = w.seq;
-    m.code = static_cast<RequestCode>(w.code);  // unknown codes are refused by the station
-  }
-};
-
+struct Wire<RequestMessage> : WireOf<telenano_msgs_msg_dds__StationRequest_, &telenano_msgs_msg_dds__StationRequest__desc,
+                                     &TopicNames::request, Qos::kRequest> {};
 template <>
-struct Wire<MasterStateMessage> {
-  using Sample = telenano_msgs_msg_dds__MasterState_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__MasterState__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.master_state; }
-  static constexpr Qos kQos = Qos::kStream;
-  static void put(const MasterStateMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.session = m.session;
-    w.tick = m.tick;
-    w.t = m.t;
-    w.position = point(m.p_DM);
-    w.velocity = vector(m.v_DM);
-    w.force = vector(m.f_DM);
-    w.setpoint = point(m.p_ST_ref);
-    w.buttons = m.buttons;
-    w.forces_enabled = m.forces_enabled;
-    w.control_status = m.control_status;
-    w.control_flags = m.control_flags;
-    w.passivity_energy = m.passivity_energy;
-    w.rtt_p50 = m.rtt_p50;
-    w.rtt_p99 = m.rtt_p99;
-    w.link_losses = m.link_losses;
-  }
-  static void get(const Sample& w, MasterStateMessage& m) {
-    net::get(w.header, m.header);
-    m.session = w.session;
-    m.tick = w.tick;
-    m.t = w.t;
-    m.p_DM = vec(w.position);
-    m.v_DM = vec(w.velocity);
-    m.f_DM = vec(w.force);
-    m.p_ST_ref = vec(w.setpoint);
-    m.buttons = w.buttons;
-    m.forces_enabled = w.forces_enabled;
-    m.control_status = w.control_status;
-    m.control_flags = w.control_flags;
-    m.passivity_energy = w.passivity_energy;
-    m.rtt_p50 = w.rtt_p50;
-    m.rtt_p99 = w.rtt_p99;
-    m.link_losses = w.link_losses;
-  }
-};
-
+struct Wire<MasterStateMessage> : WireOf<telenano_msgs_msg_dds__MasterState_, &telenano_msgs_msg_dds__MasterState__desc,
+                                         &TopicNames::master_state, Qos::kStream> {};
 template <>
-struct Wire<MasterConfigMessage> {
-  using Sample = telenano_msgs_msg_dds__MasterConfig_;
-  static const dds_topic_descriptor_t* desc() { return &telenano_msgs_msg_dds__MasterConfig__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.master_config; }
-  static constexpr Qos kQos = Qos::kConfig;
-  static void put(const MasterConfigMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.session = m.session;
-    w.device = cstr(m.device);
-    w.device_model = cstr(m.device_model);
-    w.rate_hz = m.rate_hz;
-    w.architecture = cstr(m.architecture);
-    w.position_scale = m.position_scale;
-    w.force_scale = m.force_scale;
-    w.passivity = m.passivity;
-    w.link_timeout = m.link_timeout;
-  }
-  static void get(const Sample& w, MasterConfigMessage& m) {
-    net::get(w.header, m.header);
-    m.session = w.session;
-    m.device = str(w.device);
-    m.device_model = str(w.device_model);
-    m.rate_hz = w.rate_hz;
-    m.architecture = str(w.architecture);
-    m.position_scale = w.position_scale;
-    m.force_scale = w.force_scale;
-    m.passivity = w.passivity;
-    m.link_timeout = w.link_timeout;
-  }
-};
-
+struct Wire<MasterConfigMessage> : WireOf<telenano_msgs_msg_dds__MasterConfig_, &telenano_msgs_msg_dds__MasterConfig__desc,
+                                          &TopicNames::master_config, Qos::kConfig> {};
 template <>
-struct Wire<PointStampedMessage> {
-  using Sample = geometry_msgs_msg_dds__PointStamped_;
-  static const dds_topic_descriptor_t* desc() { return &geometry_msgs_msg_dds__PointStamped__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.tip_position; }
-  static constexpr Qos kQos = Qos::kStream;
-  static void put(const PointStampedMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.point = point(m.point);
-  }
-  static void get(const Sample& w, PointStampedMessage& m) {
-    net::get(w.header, m.header);
-    m.point = vec(w.point);
-  }
-};
-
+struct Wire<PointStampedMessage> : WireOf<geometry_msgs_msg_dds__PointStamped_, &geometry_msgs_msg_dds__PointStamped__desc,
+                                          &TopicNames::tip_position, Qos::kStream> {};
 template <>
-struct Wire<WrenchStampedMessage> {
-  using Sample = geometry_msgs_msg_dds__WrenchStamped_;
-  static const dds_topic_descriptor_t* desc() { return &geometry_msgs_msg_dds__WrenchStamped__desc; }
-  static const std::string& topic(const TopicNames& t) { return t.tip_wrench; }
-  static constexpr Qos kQos = Qos::kStream;
-  static void put(const WrenchStampedMessage& m, Sample& w, Scratch& s) {
-    net::put(m.header, w.header, s);
-    w.wrench.force = vector(m.force);
-    w.wrench.torque = vector(m.torque);
-  }
-  static void get(const Sample& w, WrenchStampedMessage& m) {
-    net::get(w.header, m.header);
-    m.force = vec(w.wrench.force);
-    m.torque = vec(w.wrench.torque);
-  }
-};
+struct Wire<WrenchStampedMessage>
+    : WireOf<geometry_msgs_msg_dds__WrenchStamped_, &geometry_msgs_msg_dds__WrenchStamped__desc,
+             &TopicNames::tip_wrench, Qos::kStream> {};
 
 template <class M>
 dds_entity_t make_topic(Domain& domain) {
@@ -392,7 +194,7 @@ template <class M>
 bool Writer<M>::write(const M& message) {
   typename Wire<M>::Sample sample{};
   Scratch scratch;
-  Wire<M>::put(message, sample, scratch);
+  wire::fields(message, sample, Put{scratch});
   return dds_write(writer_, &sample) == DDS_RETCODE_OK;
 }
 
@@ -436,7 +238,7 @@ bool Reader<M>::take(M& out) {
     const dds_return_t n = dds_take(reader_, buf, info, 1, 1);
     if (n <= 0) return false;
     const bool valid = info[0].valid_data;
-    if (valid) Wire<M>::get(*static_cast<const typename Wire<M>::Sample*>(buf[0]), out);
+    if (valid) wire::fields(out, *static_cast<const typename Wire<M>::Sample*>(buf[0]), Get{});
     dds_return_loan(reader_, buf, n);
     if (valid) return true;
   }

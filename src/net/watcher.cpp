@@ -43,64 +43,62 @@ WatchStats Watcher::stats() const {
   return s;
 }
 
+namespace {
+
+// Every waiting message of `reader` to `on_message`, under the watcher's
+// mutex, once the watcher is ready (a listener may fire while it is built).
+template <class M, class F>
+void drain(std::mutex& mutex, const std::atomic<bool>& ready, Reader<M>& reader, F&& on_message) {
+  std::lock_guard<std::mutex> lock(mutex);
+  if (!ready.load(std::memory_order_acquire)) return;
+  M m;
+  while (reader.take(m)) on_message(m);
+}
+
+}  // namespace
+
 void Watcher::on_configs() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!ready_.load(std::memory_order_acquire)) return;
-  StationConfigMessage sc;
-  while (station_reader_->take(sc)) {
+  drain(mutex_, ready_, *station_reader_, [this](const StationConfigMessage& sc) {
     stats_.station = sc;
     stats_.have_station = true;
-  }
-  MasterConfigMessage mc;
-  while (master_config_reader_->take(mc)) {
+  });
+  drain(mutex_, ready_, *master_config_reader_, [this](const MasterConfigMessage& mc) {
     stats_.master = mc;
     stats_.have_master = true;
-  }
+  });
 }
 
 void Watcher::on_slave_state() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!ready_.load(std::memory_order_acquire)) return;
-  StateMessage s;
-  while (state_reader_->take(s)) {
+  drain(mutex_, ready_, *state_reader_, [this](const StateMessage& s) {
     monitor_.on_receive(s.link.session, s.link.seq, monotonic_ns());
     if (stats_.slave_states == 0) stats_.fz_min = stats_.fz_max = s.reading.f_T_S.z();
     stats_.fz_min = std::min(stats_.fz_min, s.reading.f_T_S.z());
     stats_.fz_max = std::max(stats_.fz_max, s.reading.f_T_S.z());
     ++stats_.slave_states;
     stats_.last_state = s;
-  }
+  });
 }
 
 void Watcher::on_master_state() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!ready_.load(std::memory_order_acquire)) return;
-  MasterStateMessage m;
-  while (master_state_reader_->take(m)) {
+  drain(mutex_, ready_, *master_state_reader_, [this](const MasterStateMessage& m) {
     stats_.max_hand_force = std::max(stats_.max_hand_force, m.f_DM.norm());
     ++stats_.master_states;
     stats_.last_master = m;
-  }
+  });
 }
 
 void Watcher::on_position() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!ready_.load(std::memory_order_acquire)) return;
-  PointStampedMessage p;
-  while (position_reader_->take(p)) {
+  drain(mutex_, ready_, *position_reader_, [this](const PointStampedMessage& p) {
     ++stats_.tip_positions;
     stats_.last_position = p;
-  }
+  });
 }
 
 void Watcher::on_wrench() {
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!ready_.load(std::memory_order_acquire)) return;
-  WrenchStampedMessage w;
-  while (wrench_reader_->take(w)) {
+  drain(mutex_, ready_, *wrench_reader_, [this](const WrenchStampedMessage& w) {
     ++stats_.tip_wrenches;
     stats_.last_wrench = w;
-  }
+  });
 }
 
 }  // namespace telenano::net

@@ -144,6 +144,86 @@ TEST(Channels, TheStationConfigurationReachesALateJoiner) {
   EXPECT_EQ(g.tip_radius, 30e-9);
 }
 
+// Every field of the master's messages, the request and the wrench crosses
+// as it was written (each walks its field list both ways).
+TEST(Channels, TheMastersMessagesArriveWithEveryField) {
+  MasterStateMessage m;
+  m.header = make_header(kDeviceFrame);
+  m.session = 11;
+  m.tick = 12;
+  m.t = 0.125;
+  m.p_DM = Vec3(1e-3, 2e-3, 3e-3);
+  m.v_DM = Vec3(-1e-2, 0.0, 1e-2);
+  m.f_DM = Vec3(0.1, 0.2, -0.3);
+  m.p_ST_ref = Vec3(1e-6, 2e-6, -3e-9);
+  m.buttons = 3;
+  m.forces_enabled = true;
+  m.control_status = 2;
+  m.control_flags = 0x41;
+  m.passivity_energy = -1e-4;
+  m.rtt_p50 = 50e-6;
+  m.rtt_p99 = 120e-6;
+  m.link_losses = 4;
+  const MasterStateMessage g = round_trip("masterstate", m);
+  EXPECT_STREQ(g.header.frame_id, "device");
+  EXPECT_EQ(g.session, 11u);
+  EXPECT_EQ(g.tick, 12u);
+  EXPECT_EQ(g.t, 0.125);
+  EXPECT_EQ(g.p_DM, m.p_DM);
+  EXPECT_EQ(g.v_DM, m.v_DM);
+  EXPECT_EQ(g.f_DM, m.f_DM);
+  EXPECT_EQ(g.p_ST_ref, m.p_ST_ref);
+  EXPECT_EQ(g.buttons, 3u);
+  EXPECT_TRUE(g.forces_enabled);
+  EXPECT_EQ(g.control_status, 2u);
+  EXPECT_EQ(g.control_flags, 0x41u);
+  EXPECT_EQ(g.passivity_energy, -1e-4);
+  EXPECT_EQ(g.rtt_p50, 50e-6);
+  EXPECT_EQ(g.rtt_p99, 120e-6);
+  EXPECT_EQ(g.link_losses, 4u);
+
+  MasterConfigMessage c;
+  c.header = make_header(kDeviceFrame);
+  c.session = 13;
+  c.device = "scripted";
+  c.device_model = "touch";
+  c.rate_hz = 1000.0;
+  c.architecture = "position-force";
+  c.position_scale = 1e-6;
+  c.force_scale = 5e6;
+  c.passivity = true;
+  c.link_timeout = 0.02;
+  const MasterConfigMessage gc = round_trip("masterconfig", c);
+  EXPECT_EQ(gc.session, 13u);
+  EXPECT_EQ(gc.device, "scripted");
+  EXPECT_EQ(gc.device_model, "touch");
+  EXPECT_EQ(gc.rate_hz, 1000.0);
+  EXPECT_EQ(gc.architecture, "position-force");
+  EXPECT_EQ(gc.position_scale, 1e-6);
+  EXPECT_EQ(gc.force_scale, 5e6);
+  EXPECT_TRUE(gc.passivity);
+  EXPECT_EQ(gc.link_timeout, 0.02);
+
+  RequestMessage r;
+  r.header = make_header(kSampleFrame);
+  r.session = 14;
+  r.seq = 15;
+  r.code = RequestCode::kRelease;
+  const RequestMessage gr = round_trip("request", r);
+  EXPECT_EQ(gr.session, 14u);
+  EXPECT_EQ(gr.seq, 15u);
+  EXPECT_EQ(gr.code, RequestCode::kRelease);
+
+  WrenchStampedMessage w;
+  w.header = make_header(kSampleFrame);
+  w.force = Vec3(1e-9, -2e-9, 3e-9);
+  w.torque = Vec3(4.0, 5.0, -6.0);
+  const WrenchStampedMessage gw = round_trip("wrench", w);
+  EXPECT_STREQ(gw.header.frame_id, "sample");
+  EXPECT_EQ(gw.force, w.force);
+  EXPECT_EQ(gw.torque, w.torque);
+}
+
 TEST(Channels, AStreamReaderKeepsOnlyTheNewestSample) {
   const DomainParams p = test::test_domain("keeplast");
   Domain a(p);
