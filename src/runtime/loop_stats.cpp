@@ -56,6 +56,10 @@ double DurationHistogram::mean() const noexcept {
   return n == 0 ? 0.0 : static_cast<double>(sum_.load(std::memory_order_relaxed)) / static_cast<double>(n);
 }
 
+DurationSummary DurationHistogram::summary() const noexcept {
+  return {percentile(0.50), percentile(0.99), max(), mean(), count()};
+}
+
 void DurationHistogram::reset() noexcept {
   for (auto& b : bins_) b.store(0, std::memory_order_relaxed);
   count_.store(0, std::memory_order_relaxed);

@@ -41,6 +41,19 @@ const ScalarField kScalars[] = {
     {"deflection", "m", [](const LoopSample& s) { return s.deflection; }},
     {"passivity_energy", "J", [](const LoopSample& s) { return s.passivity_energy; }},
 };
+// Unsigned integer fields, unitless; `bytes` is their width in the record.
+struct IntegerField {
+  const char* name;
+  std::size_t bytes;
+  std::uint64_t (*get)(const LoopSample&);
+};
+const IntegerField kIntegers[] = {
+    {"buttons", 4, [](const LoopSample& s) -> std::uint64_t { return s.buttons; }},
+    {"flags", 4, [](const LoopSample& s) -> std::uint64_t { return s.flags; }},
+    {"contact", 1, [](const LoopSample& s) -> std::uint64_t { return s.contact; }},
+    {"device_status", 1, [](const LoopSample& s) -> std::uint64_t { return s.device_status; }},
+    {"control_status", 1, [](const LoopSample& s) -> std::uint64_t { return s.control_status; }},
+};
 
 std::string csv_text(const char* text) {
   std::string s(text, strnlen(text, sizeof(EventRecord::text)));
@@ -59,7 +72,8 @@ std::filesystem::path export_csv(const Recording& rec, const std::filesystem::pa
   f << "t,tick";
   for (const auto& v : kVectors) f << ',' << v.name << "_x," << v.name << "_y," << v.name << "_z";
   for (const auto& s : kScalars) f << ',' << s.name;
-  f << ",buttons,flags,contact,device_status,control_status\n";
+  for (const auto& i : kIntegers) f << ',' << i.name;
+  f << '\n';
   std::string line;
   for (const LoopSample& s : rec.samples) {
     line = fmt::format("{:.17g},{}", s.t, s.tick);
@@ -68,8 +82,8 @@ std::filesystem::path export_csv(const Recording& rec, const std::filesystem::pa
       line += fmt::format(",{:.17g},{:.17g},{:.17g}", x[0], x[1], x[2]);
     }
     for (const auto& sc : kScalars) line += fmt::format(",{:.17g}", sc.get(s));
-    line += fmt::format(",{},{},{},{},{}\n", s.buttons, s.flags, unsigned{s.contact}, unsigned{s.device_status},
-                        unsigned{s.control_status});
+    for (const auto& i : kIntegers) line += fmt::format(",{}", i.get(s));
+    line += '\n';
     f << line;
   }
   f.close();
@@ -155,6 +169,15 @@ class Writer {
     if (unit != nullptr) string_attribute(set.get(), "unit", unit);
   }
 
+  // One field of every record as an N dataset of `type` (T its C type).
+  template <class T, class R, class Get>
+  void column(hid_t group, const char* name, hid_t type, const std::vector<R>& records, Get&& get,
+              const char* unit = nullptr) const {
+    std::vector<T> col(records.size());
+    for (std::size_t i = 0; i < records.size(); ++i) col[i] = static_cast<T>(get(records[i]));
+    dataset(group, name, type, col.data(), records.size(), 1, unit);
+  }
+
  private:
   std::string path_;
   H5Id file_;
@@ -174,50 +197,31 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
   {
     H5Id g(H5Gcreate2(w.file(), "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     w.check(g.get(), "group /samples");
-    std::vector<double> col(n);
-    std::vector<std::uint64_t> u64(n);
-    std::vector<std::uint32_t> u32(n);
-    std::vector<std::uint8_t> u8(n);
-    for (std::size_t i = 0; i < n; ++i) col[i] = rec.samples[i].t;
-    w.dataset(g.get(), "t", H5T_NATIVE_DOUBLE, col.data(), n, 1, "s");
-    for (std::size_t i = 0; i < n; ++i) u64[i] = rec.samples[i].tick;
-    w.dataset(g.get(), "tick", H5T_NATIVE_UINT64, u64.data(), n, 1, nullptr);
+    w.column<double>(g.get(), "t", H5T_NATIVE_DOUBLE, rec.samples, [](const LoopSample& s) { return s.t; }, "s");
+    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.samples, [](const LoopSample& s) { return s.tick; });
     std::vector<double> mat(3 * n);
     for (const auto& v : kVectors) {
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t k = 0; k < 3; ++k) mat[3 * i + k] = v.get(rec.samples[i])[k];
       w.dataset(g.get(), v.name, H5T_NATIVE_DOUBLE, mat.data(), n, 3, v.unit);
     }
-    for (const auto& s : kScalars) {
-      for (std::size_t i = 0; i < n; ++i) col[i] = s.get(rec.samples[i]);
-      w.dataset(g.get(), s.name, H5T_NATIVE_DOUBLE, col.data(), n, 1, s.unit);
+    for (const auto& s : kScalars) w.column<double>(g.get(), s.name, H5T_NATIVE_DOUBLE, rec.samples, s.get, s.unit);
+    for (const auto& f : kIntegers) {
+      if (f.bytes == 4) {
+        w.column<std::uint32_t>(g.get(), f.name, H5T_NATIVE_UINT32, rec.samples, f.get);
+      } else {
+        w.column<std::uint8_t>(g.get(), f.name, H5T_NATIVE_UINT8, rec.samples, f.get);
+      }
     }
-    for (std::size_t i = 0; i < n; ++i) u32[i] = rec.samples[i].buttons;
-    w.dataset(g.get(), "buttons", H5T_NATIVE_UINT32, u32.data(), n, 1, nullptr);
-    for (std::size_t i = 0; i < n; ++i) u32[i] = rec.samples[i].flags;
-    w.dataset(g.get(), "flags", H5T_NATIVE_UINT32, u32.data(), n, 1, nullptr);
-    for (std::size_t i = 0; i < n; ++i) u8[i] = rec.samples[i].contact;
-    w.dataset(g.get(), "contact", H5T_NATIVE_UINT8, u8.data(), n, 1, nullptr);
-    for (std::size_t i = 0; i < n; ++i) u8[i] = rec.samples[i].device_status;
-    w.dataset(g.get(), "device_status", H5T_NATIVE_UINT8, u8.data(), n, 1, nullptr);
-    for (std::size_t i = 0; i < n; ++i) u8[i] = rec.samples[i].control_status;
-    w.dataset(g.get(), "control_status", H5T_NATIVE_UINT8, u8.data(), n, 1, nullptr);
   }
   {
     const std::size_t m = rec.events.size();
     H5Id g(H5Gcreate2(w.file(), "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     w.check(g.get(), "group /events");
-    std::vector<double> col(m);
-    std::vector<std::uint64_t> u64(m);
-    std::vector<std::uint32_t> u32(m);
-    for (std::size_t i = 0; i < m; ++i) col[i] = rec.events[i].t;
-    w.dataset(g.get(), "t", H5T_NATIVE_DOUBLE, col.data(), m, 1, "s");
-    for (std::size_t i = 0; i < m; ++i) u64[i] = rec.events[i].tick;
-    w.dataset(g.get(), "tick", H5T_NATIVE_UINT64, u64.data(), m, 1, nullptr);
-    for (std::size_t i = 0; i < m; ++i) u32[i] = rec.events[i].code;
-    w.dataset(g.get(), "code", H5T_NATIVE_UINT32, u32.data(), m, 1, nullptr);
-    for (std::size_t i = 0; i < m; ++i) col[i] = rec.events[i].value;
-    w.dataset(g.get(), "value", H5T_NATIVE_DOUBLE, col.data(), m, 1, nullptr);
+    w.column<double>(g.get(), "t", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.t; }, "s");
+    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.events, [](const EventRecord& e) { return e.tick; });
+    w.column<std::uint32_t>(g.get(), "code", H5T_NATIVE_UINT32, rec.events, [](const EventRecord& e) { return e.code; });
+    w.column<double>(g.get(), "value", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.value; });
     H5Id type(H5Tcopy(H5T_C_S1), H5Tclose);
     w.check_status(H5Tset_size(type.get(), sizeof(EventRecord::text)), "text type");
     std::vector<char> text(m * sizeof(EventRecord::text));

@@ -18,6 +18,15 @@
 
 namespace telenano::runtime {
 
+// A histogram's figures at one moment [ns].
+struct DurationSummary {
+  double p50 = 0.0;
+  double p99 = 0.0;
+  double max = 0.0;
+  double mean = 0.0;
+  std::uint64_t count = 0;
+};
+
 class DurationHistogram {
  public:
   static constexpr int kSubBits = 5;                      // 32 sub-bins per octave
@@ -32,6 +41,8 @@ class DurationHistogram {
   double percentile(double q) const noexcept;
   double max() const noexcept { return static_cast<double>(max_.load(std::memory_order_relaxed)); }
   double mean() const noexcept;
+  // Any thread: p50, p99, max, mean and count together.
+  DurationSummary summary() const noexcept;
   // Not while the writer runs: forget everything.
   void reset() noexcept;
 
