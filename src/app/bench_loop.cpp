@@ -16,21 +16,10 @@
 #include "command.hpp"
 #include "loop_stats_json.hpp"
 #include "telenano/core/error.hpp"
-#include "telenano/runtime/teleop_stack.hpp"
+#include "telenano/runtime/loop_bench.hpp"
 
 namespace telenano::app {
 namespace {
-
-struct LoopRun {
-  nlohmann::json period_error_us;
-  nlohmann::json tick_us;
-  nlohmann::json components;
-  std::uint64_t missed = 0;
-  std::uint64_t ticks = 0;
-  bool realtime = false;
-  int cpu = -1;
-  double spin_margin_us = 0.0;
-};
 
 struct LoopChoices {
   double rate = 1000.0;
@@ -40,35 +29,15 @@ struct LoopChoices {
   bool realtime = true;
 };
 
-LoopRun run_loop(const LoopChoices& k, bool sleep_only) {
-  const double rate = k.rate, seconds = k.seconds;
-  runtime::StackConfig c;
-  c.surface = "synthetic:tips";
-  // Approach, stay in contact, retract: the tick's cost with and without contact.
-  c.profile.approach_time = 0.4 * seconds;
-  c.profile.hold_time = 0.2 * seconds;
-  c.profile.retract_time = 0.4 * seconds;
-  c.session.rate_hz = rate;
-  c.session.duration = seconds;
-  c.session.spin_margin = sleep_only ? 0.0 : k.spin_margin_us < 0.0 ? runtime::kAutoSpinMargin : k.spin_margin_us * 1e-6;
-  c.session.cpu = k.cpu;
-  c.session.realtime = k.realtime;
-  c.session.lock_memory = k.realtime;
-  runtime::TeleopStack stack(c);
-  runtime::Session& s = stack.session();
-  s.start();
-  s.wait();
-  const runtime::LoopStats& st = s.stats();
-  LoopRun r;
-  r.period_error_us = percentiles_us(st[runtime::LoopComponent::kPeriodError]);
-  r.tick_us = percentiles_us(st[runtime::LoopComponent::kTick]);
-  r.components = components_us(st);
-  r.missed = st.missed.load();
-  r.ticks = st.ticks.load();
-  r.realtime = s.realtime_granted();
-  r.cpu = s.pinned_cpu();
-  r.spin_margin_us = s.spin_margin() * 1e6;
-  return r;
+runtime::LoopBenchResult run_loop(const LoopChoices& k, bool sleep_only) {
+  runtime::LoopBenchParams p;
+  p.rate_hz = k.rate;
+  p.seconds = k.seconds;
+  p.spin_margin = k.spin_margin_us < 0.0 ? runtime::kAutoSpinMargin : k.spin_margin_us * 1e-6;
+  p.cpu = k.cpu;
+  p.realtime = k.realtime;
+  p.sleep_only = sleep_only;
+  return runtime::run_loop_bench(p);
 }
 
 void run_bench_loop(const LoopChoices& k, bool json, bool baseline) {
@@ -76,24 +45,30 @@ void run_bench_loop(const LoopChoices& k, bool json, bool baseline) {
   if (!(seconds > 0.0 && seconds <= 3600.0)) throw InvalidParameter("--seconds", seconds, "must be in (0, 3600] s");
   if (!(k.spin_margin_us < 0.0 || k.spin_margin_us * 1e-6 <= 1.0 / rate))
     throw InvalidParameter("--spin-margin", k.spin_margin_us, "must be at most one period [us]");
-  const LoopRun r = run_loop(k, false);
-  LoopRun b;
+  const runtime::LoopBenchResult r = run_loop(k, false);
+  runtime::LoopBenchResult b;
   if (baseline) b = run_loop(k, true);
+  using runtime::LoopComponent;
+  const nlohmann::json period_error_us = percentiles_us(r[LoopComponent::kPeriodError]);
+  const nlohmann::json tick_us = percentiles_us(r[LoopComponent::kTick]);
+  const nlohmann::json components = components_us(r.components);
+  const double spin_margin_us = r.spin_margin * 1e6;
   if (json) {
     nlohmann::json doc{{"rate_hz", rate},
                        {"seconds", seconds},
                        {"ticks", r.ticks},
-                       {"period_error_us", {{"p50", r.period_error_us["p50"]}, {"p99", r.period_error_us["p99"]},
-                                            {"max", r.period_error_us["max"]}}},
+                       {"period_error_us", {{"p50", period_error_us["p50"]}, {"p99", period_error_us["p99"]},
+                                            {"max", period_error_us["max"]}}},
                        {"missed", r.missed},
-                       {"tick_us", {{"p50", r.tick_us["p50"]}, {"p99", r.tick_us["p99"]}, {"max", r.tick_us["max"]}}},
-                       {"components_us", r.components},
+                       {"tick_us", {{"p50", tick_us["p50"]}, {"p99", tick_us["p99"]}, {"max", tick_us["max"]}}},
+                       {"components_us", components},
                        {"realtime", r.realtime},
                        {"cpu", r.cpu},
-                       {"spin_margin_us", r.spin_margin_us}};
+                       {"spin_margin_us", spin_margin_us}};
     if (baseline)
-      doc["baseline_sleep_only"] = {{"period_error_us", b.period_error_us}, {"missed", b.missed},
-                                    {"tick_us", b.tick_us}};
+      doc["baseline_sleep_only"] = {{"period_error_us", percentiles_us(b[LoopComponent::kPeriodError])},
+                                    {"missed", b.missed},
+                                    {"tick_us", percentiles_us(b[LoopComponent::kTick])}};
     print_json(doc);
     return;
   }
@@ -104,15 +79,15 @@ void run_bench_loop(const LoopChoices& k, bool json, bool baseline) {
   std::string out = fmt::format("haptic loop at {} Hz for {} s ({} ticks, SCHED_FIFO {}, {}, spin margin {:.0f} us):\n",
                                 rate, seconds, r.ticks, r.realtime ? "granted" : "not granted",
                                 r.cpu >= 0 ? fmt::format("on CPU {}", r.cpu) : std::string("not pinned"),
-                                r.spin_margin_us);
-  out += line("period error", r.period_error_us);
-  out += line("tick", r.tick_us);
-  for (const auto& [name, j] : r.components.items())
+                                spin_margin_us);
+  out += line("period error", period_error_us);
+  out += line("tick", tick_us);
+  for (const auto& [name, j] : components.items())
     if (name != "tick" && name != "period_error") out += line(name.c_str(), j);
   out += fmt::format("  missed deadlines: {}\n", r.missed);
   if (baseline) {
     out += "baseline, sleep-only wait (no spin):\n";
-    out += line("period error", b.period_error_us);
+    out += line("period error", percentiles_us(b[LoopComponent::kPeriodError]));
     out += fmt::format("  missed deadlines: {}\n", b.missed);
   }
   std::cout << out;

@@ -2,6 +2,8 @@
 // loop`, `run` and the experiments. Durations in microseconds.
 #pragma once
 
+#include <array>
+
 #include <nlohmann/json.hpp>
 
 #include "telenano/runtime/loop_stats.hpp"
@@ -9,24 +11,26 @@
 namespace telenano::app {
 
 // {"p50", "p99", "max", "mean"} of one component [us].
-inline nlohmann::json percentiles_us(const runtime::DurationHistogram& h) {
-  return {{"p50", 1e-3 * h.percentile(0.50)},
-          {"p99", 1e-3 * h.percentile(0.99)},
-          {"max", 1e-3 * h.max()},
-          {"mean", 1e-3 * h.mean()}};
+inline nlohmann::json percentiles_us(const runtime::DurationSummary& s) {
+  return {{"p50", 1e-3 * s.p50}, {"p99", 1e-3 * s.p99}, {"max", 1e-3 * s.max}, {"mean", 1e-3 * s.mean}};
 }
+inline nlohmann::json percentiles_us(const runtime::DurationHistogram& h) { return percentiles_us(h.summary()); }
 
 // {"<component>": {"p50", "p99", "max", "mean", "count"}, ...} for every component with samples.
-inline nlohmann::json components_us(const runtime::LoopStats& s) {
+inline nlohmann::json components_us(const std::array<runtime::DurationSummary, runtime::kLoopComponents>& s) {
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t i = 0; i < runtime::kLoopComponents; ++i) {
-    const auto c = static_cast<runtime::LoopComponent>(i);
-    if (s[c].count() == 0) continue;
-    nlohmann::json j = percentiles_us(s[c]);
-    j["count"] = s[c].count();
-    out[runtime::to_string(c)] = j;
+    if (s[i].count == 0) continue;
+    nlohmann::json j = percentiles_us(s[i]);
+    j["count"] = s[i].count;
+    out[runtime::to_string(static_cast<runtime::LoopComponent>(i))] = j;
   }
   return out;
+}
+inline nlohmann::json components_us(const runtime::LoopStats& s) {
+  std::array<runtime::DurationSummary, runtime::kLoopComponents> summaries;
+  for (std::size_t i = 0; i < runtime::kLoopComponents; ++i) summaries[i] = s.histograms[i].summary();
+  return components_us(summaries);
 }
 
 }  // namespace telenano::app

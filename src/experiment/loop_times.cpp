@@ -81,11 +81,7 @@ LoopTimesResult run_loop_times(const ExperimentConfig& config, const LoopTimesPa
   // Haptic loop: the Session's real-time thread, the whole pipeline.
   runtime::StackConfig sc = config.stack;
   sc.device = "scripted";
-  sc.profile.name = "approach-retract";
-  sc.profile.approach_time = 0.4 * params.haptic_seconds;
-  sc.profile.hold_time = 0.2 * params.haptic_seconds;
-  sc.profile.retract_time = 0.4 * params.haptic_seconds;
-  sc.session.duration = params.haptic_seconds;
+  runtime::approach_retract_for(sc, params.haptic_seconds);
   {
     runtime::TeleopStack stack(sc);
     runtime::Session& s = stack.session();

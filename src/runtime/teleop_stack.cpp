@@ -60,6 +60,14 @@ void check_placement(const StackConfig& config) {
 
 }  // namespace
 
+void approach_retract_for(StackConfig& config, double seconds) {
+  config.profile.name = "approach-retract";
+  config.profile.approach_time = 0.4 * seconds;
+  config.profile.hold_time = 0.2 * seconds;
+  config.profile.retract_time = 0.4 * seconds;
+  config.session.duration = seconds;
+}
+
 Vec3 start_point(const surface::HeightMap& map, StartPoint where) {
   std::size_t best = (map.yres / 2) * map.xres + map.xres / 2;
   if (where == StartPoint::kHighest || where == StartPoint::kLowest) {

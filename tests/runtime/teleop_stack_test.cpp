@@ -78,6 +78,17 @@ TwoTouches touch_twice(bool plastic) {
 
 }  // namespace
 
+TEST(TeleopStack, ApproachRetractForSplitsTheRunAndSetsItsDuration) {
+  StackConfig c = small();
+  c.profile.name = "raster";
+  approach_retract_for(c, 5.0);
+  EXPECT_EQ(c.profile.name, "approach-retract");
+  EXPECT_DOUBLE_EQ(c.profile.approach_time, 2.0);
+  EXPECT_DOUBLE_EQ(c.profile.hold_time, 1.0);
+  EXPECT_DOUBLE_EQ(c.profile.retract_time, 2.0);
+  EXPECT_EQ(c.session.duration, 5.0);
+}
+
 TEST(TeleopStack, StartsAboveTheChosenPixel) {
   StackConfig c = small();
   TeleopStack high(c);

@@ -82,6 +82,12 @@ struct StackConfig {
   SessionParams session;
 };
 
+// The approach-retract profile once over `seconds` of loop time (40 %
+// approach, 20 % hold in contact, 40 % retract) and the session's duration
+// set to it: how the loop benchmarks and the loop-times experiment time the
+// tick with and without contact.
+void approach_retract_for(StackConfig& config, double seconds);
+
 // The start point in S of a map: the highest or lowest pixel, or the centre [m].
 Vec3 start_point(const surface::HeightMap& map, StartPoint where);
 
