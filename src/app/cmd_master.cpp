@@ -20,22 +20,16 @@
 #include "master_gui_session.hpp"
 #include "net_options.hpp"
 #include "parse_values.hpp"
-#include "stack_options.hpp"
+#include "session_options.hpp"
 #include "stop_signal.hpp"
 #include "telenano/net/master_station.hpp"
-#include "telenano/runtime/recorder.hpp"
-#include "telenano/runtime/recorder_reader.hpp"
 #include "telenano/viewer/gui_window.hpp"
 #include "telenano/viewer/palette.hpp"
 
 namespace telenano::app {
 namespace {
 
-struct MasterOptions {
-  StackOptions stack;
-  double seconds = 60.0;
-  std::string record;
-  bool json = false;
+struct MasterOptions : SessionRunOptions {
   bool no_deadman = false;
   bool stop_slave = false;
   bool no_realtime = false;
@@ -55,22 +49,16 @@ struct MasterOptions {
 // The link statistics on stderr every --log-interval seconds (0: never).
 class LinkLog {
  public:
-  LinkLog(net::MasterStation& station, double interval)
-      : station_(station), interval_(interval), next_(std::chrono::steady_clock::now() + period()) {}
+  LinkLog(net::MasterStation& station, double interval) : station_(station), every_(interval) {}
   void poll() {
-    if (interval_ <= 0.0 || std::chrono::steady_clock::now() < next_) return;
-    next_ += period();
+    if (!every_.due()) return;
     std::cerr << link_line("master", station_.remote().link().snapshot())
               << fmt::format(", slave timeouts {}\n", station_.controller().state().warnings.slave_timeouts);
   }
 
  private:
-  std::chrono::steady_clock::duration period() const {
-    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(interval_));
-  }
   net::MasterStation& station_;
-  double interval_;
-  std::chrono::steady_clock::time_point next_;
+  Every every_;
 };
 
 // The GUI over the running station until its window closes, the session
@@ -99,15 +87,13 @@ viewer::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& 
 }
 
 void run_master(const MasterOptions& o) {
-  if (!(std::isfinite(o.seconds) && o.seconds >= 0.0 && o.seconds <= 24 * 3600.0))
-    throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s (0: until stopped)");
+  check_run_seconds(o.seconds);
   if (o.view != "3d" && o.view != "2d") throw InvalidParameter("--view", o.view, "must be 3d or 2d");
   viewer::palette_by_name(o.palette);  // checked before connecting
   if (!o.gui && (!o.view_surface.empty() || !o.screenshot.empty()))
     throw InvalidParameter(!o.screenshot.empty() ? "--screenshot" : "--view-surface",
                            !o.screenshot.empty() ? o.screenshot : o.view_surface, "needs --gui");
-  if (!(std::isfinite(o.log_interval) && o.log_interval >= 0.0))
-    throw InvalidParameter("--log-interval", o.log_interval, "must be >= 0 s (0: no log)");
+  check_interval("--log-interval", o.log_interval, "no log");
   net::MasterStationParams p;
   p.stack = to_stack_config(o.stack);
   p.stack.require_deadman = !o.no_deadman;
@@ -131,16 +117,11 @@ void run_master(const MasterOptions& o) {
                            1e3 * p.remote.link.timeout, 1e3 * p.fade);
   runtime::Session& s = station.session();
   std::unique_ptr<runtime::Recorder> recorder;
-  if (!o.record.empty()) {
-    runtime::RecorderParams rp;
-    rp.sample_rate = p.stack.session.rate_hz;
-    rp.description = fmt::format("telenano master: slave {} device {} profile {} alpha_p {} alpha_f {}", sc.surface,
-                                 p.stack.device, p.stack.profile.name, p.stack.position_scale, p.stack.force_scale);
-    rp.description.resize(std::min<std::size_t>(rp.description.size(), 200));
-    recorder = std::make_unique<runtime::Recorder>(o.record, rp);
-    recorder->start();
-    s.attach_recorder(*recorder);
-  }
+  if (!o.record.empty())
+    recorder = runtime::start_recording(s, o.record,
+                                        fmt::format("telenano master: slave {} device {} profile {} alpha_p {} alpha_f {}",
+                                                    sc.surface, p.stack.device, p.stack.profile.name,
+                                                    p.stack.position_scale, p.stack.force_scale));
   viewer::GuiWindowSummary window;
   bool window_closed = false;  // by its user, the session still running
   if (o.gui) {
@@ -157,10 +138,7 @@ void run_master(const MasterOptions& o) {
   // The link as the session left it (before the announced end and its silence).
   const net::LinkSnapshot link = station.remote().link().snapshot();
   station.stop();
-  if (recorder) {
-    s.detach_recorder();
-    recorder->stop();
-  }
+  if (recorder) runtime::stop_recording(s, *recorder);
   if (o.stop_slave) {
     station.remote().request_stop();
     // The network thread sends it within a millisecond; the reliable writer
@@ -170,42 +148,22 @@ void run_master(const MasterOptions& o) {
 
   const runtime::LoopStats& st = s.stats();
   const control::ControllerWarnings& w = station.controller().state().warnings;
-  nlohmann::json doc{{"ticks", s.ticks()},
-                     {"seconds", static_cast<double>(s.ticks()) * s.period()},
-                     {"rate_hz", p.stack.session.rate_hz},
-                     {"realtime", s.realtime_granted()},
-                     {"missed", st.missed.load()},
-                     {"period_error_us", percentiles_us(st[runtime::LoopComponent::kPeriodError])},
-                     {"tick_us", percentiles_us(st[runtime::LoopComponent::kTick])},
-                     {"link", link_json(link)},
-                     {"echoed", station.remote().echoed()},
-                     {"superseded", station.remote().superseded()},
-                     {"holding_states", station.remote().holding_states()},
-                     {"send_delay_us", percentiles_us(station.remote().send_delay())},
-                     {"slave_timeouts", w.slave_timeouts},
-                     {"passivity_ticks", w.passivity_ticks},
-                     {"slave_peak_force_N", s.latest().slave_status.peak_force},
-                     {"slave_fault", slave::to_string(s.latest().slave_status.fault)},
-                     {"commands_rejected_by_slave", station.remote().last_state().commands_rejected},
-                     {"stopped_by", stop_signalled() ? "signal" : window_closed ? "window" : "end"}};
+  nlohmann::json doc = session_json(s);
+  doc.update({{"link", link_json(link)},
+              {"echoed", station.remote().echoed()},
+              {"superseded", station.remote().superseded()},
+              {"holding_states", station.remote().holding_states()},
+              {"send_delay_us", percentiles_us(station.remote().send_delay())},
+              {"slave_timeouts", w.slave_timeouts},
+              {"passivity_ticks", w.passivity_ticks},
+              {"commands_rejected_by_slave", station.remote().last_state().commands_rejected},
+              {"stopped_by", stop_signalled() ? "signal" : window_closed ? "window" : "end"}});
   if (o.gui) doc["gui"] = {{"frames", window.frames}, {"dents_shown", window.dents_shown}, {"error", window.error}};
+  runtime::RecordingSummary recording;
   if (recorder) {
-    const runtime::Recording rec = runtime::read_recording(o.record);
-    double fmin = 0.0, fmax = 0.0, hand = 0.0;
-    std::size_t contact_ticks = 0;
-    for (const auto& smp : rec.samples) {
-      fmin = std::min(fmin, smp.f_T_S[2]);
-      fmax = std::max(fmax, smp.f_T_S[2]);
-      hand = std::max(hand, runtime::to_vec3(smp.f_DM).norm());
-      contact_ticks += smp.contact;
-    }
-    doc["record"] = o.record;
-    doc["samples"] = rec.samples.size();
-    doc["dropped_samples"] = recorder->dropped_samples();
-    doc["max_repulsive_N"] = fmax;
-    doc["max_attractive_N"] = fmin;
-    doc["max_hand_force_N"] = hand;
-    doc["contact_ticks"] = contact_ticks;
+    recording = runtime::summarize_recording(o.record);
+    add_recording_json(doc, o.record, recording, recorder->dropped_samples());
+    doc["max_hand_force_N"] = recording.max_hand_force;
   }
   if (o.json) {
     print_json(doc);
@@ -215,10 +173,7 @@ void run_master(const MasterOptions& o) {
                            s.ticks(), p.stack.session.rate_hz, doc["seconds"].get<double>(),
                            s.realtime_granted() ? "granted" : "not granted", st.missed.load(), w.slave_timeouts);
   std::cout << link_line("master", link) << '\n';
-  if (recorder)
-    std::cout << fmt::format("recorded {} samples into {} (Fz from {:.2f} to {:.2f} nN)\n",
-                             doc["samples"].get<std::size_t>(), o.record,
-                             1e9 * doc["max_attractive_N"].get<double>(), 1e9 * doc["max_repulsive_N"].get<double>());
+  if (recorder) std::cout << recording_line(o.record, recording);
 }
 
 const RegisterCommand kMaster("master", [](CLI::App& parent) {

@@ -51,10 +51,8 @@ nlohmann::json commands_json(const net::ValidatorCounts& c) {
 }
 
 void run_slave(const SlaveOptions& o) {
-  if (!(std::isfinite(o.seconds) && o.seconds >= 0.0 && o.seconds <= 24 * 3600.0))
-    throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s (0: until stopped)");
-  if (!(std::isfinite(o.log_interval) && o.log_interval >= 0.0))
-    throw InvalidParameter("--log-interval", o.log_interval, "must be >= 0 s (0: no log)");
+  check_run_seconds(o.seconds);
+  check_interval("--log-interval", o.log_interval, "no log");
   net::SlaveStationParams p;
   if (!o.config.empty()) p.stack = experiment::load_config(o.config).stack;
   p.stack.surface = o.surface;
@@ -78,11 +76,10 @@ void run_slave(const SlaveOptions& o) {
       o.net.domain, o.net.ns, net::config_source(domain.params()), cfg.surface, cfg.scan_xres, cfg.scan_yres,
       cfg.rate_hz, cfg.substeps, 1e3 * cfg.link_timeout);
   station.start();
-  auto next_log = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.log_interval);
+  Every log(o.log_interval);
   while (station.running() && !stop_signalled()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    if (o.log_interval > 0.0 && std::chrono::steady_clock::now() >= next_log) {
-      next_log += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.log_interval));
+    if (log.due()) {
       const net::SlaveStationStats s = station.stats();
       std::cerr << link_line("slave", s.link)
                 << fmt::format(", commands {} accepted {} rejected, {}\n", s.commands.accepted, s.commands.rejected(),
@@ -149,9 +146,7 @@ const RegisterCommand kSlave("slave", [](CLI::App& parent) {
   cmd->add_flag("--no-ros-mirrors", o->no_ros_mirrors, "Do not publish tip_position and tip_wrench");
   cmd->add_option("--log-interval", o->log_interval, "Link statistics on stderr every this long [s] (0: none)")
       ->capture_default_str();
-  cmd->add_flag("--json", o->json, "Print a JSON summary");
-  add_net_options(*cmd, o->net);
-  cmd->callback([o] { run_slave(*o); });
+  add_json_net_and_run(*cmd, o, run_slave);
 });
 
 }  // namespace

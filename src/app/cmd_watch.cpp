@@ -47,22 +47,17 @@ std::string status_line(const net::WatchStats& s) {
 }
 
 void run_watch(const WatchOptions& o) {
-  if (!(std::isfinite(o.seconds) && o.seconds >= 0.0 && o.seconds <= 24 * 3600.0))
-    throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s (0: until stopped)");
-  if (!(std::isfinite(o.interval) && o.interval >= 0.0))
-    throw InvalidParameter("--interval", o.interval, "must be >= 0 s (0: summary only)");
+  check_run_seconds(o.seconds);
+  check_interval("--interval", o.interval, "summary only");
   install_stop_signals();
   net::Domain domain(to_domain_params(o.net));
   net::Watcher watcher(domain, to_link_params(o.net));
   const auto t0 = std::chrono::steady_clock::now();
   const auto end = t0 + std::chrono::duration<double>(o.seconds);
-  auto next = t0 + std::chrono::duration<double>(o.interval);
+  Every status(o.interval);
   while (!stop_signalled() && (o.seconds == 0.0 || std::chrono::steady_clock::now() < end)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    if (o.interval > 0.0 && std::chrono::steady_clock::now() >= next) {
-      next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(o.interval));
-      std::cerr << status_line(watcher.stats());
-    }
+    if (status.due()) std::cerr << status_line(watcher.stats());
   }
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const net::WatchStats s = watcher.stats();
@@ -104,9 +99,7 @@ const RegisterCommand kWatch("watch", [](CLI::App& parent) {
   cmd->add_option("--seconds", o->seconds, "Stop after this long [s] (0: until SIGINT/SIGTERM)")->capture_default_str();
   cmd->add_option("--interval", o->interval, "A status line on stderr every this long [s] (0: none)")
       ->capture_default_str();
-  cmd->add_flag("--json", o->json, "Print a JSON summary");
-  add_net_options(*cmd, o->net);
-  cmd->callback([o] { run_watch(*o); });
+  add_json_net_and_run(*cmd, o, run_watch);
 });
 
 }  // namespace

@@ -3,7 +3,10 @@
 // and the link timeout; and the link statistics as JSON and as a log line.
 #pragma once
 
+#include <chrono>
+#include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "telenano/core/error.hpp"
 #include "telenano/net/domain.hpp"
 #include "telenano/net/link_monitor.hpp"
 
@@ -35,6 +39,46 @@ inline void add_net_options(CLI::App& cmd, NetOptions& o, bool with_link = true)
     cmd.add_option("--link-timeout", o.link_timeout, "No packet for this long: the link is lost [s]")
         ->capture_default_str();
 }
+
+// The networked commands' --json, their network options and their run: the
+// end of each one's registration.
+template <class Options>
+void add_json_net_and_run(CLI::App& cmd, std::shared_ptr<Options> o, void (*run)(const Options&)) {
+  cmd.add_flag("--json", o->json, "Print a JSON summary");
+  add_net_options(cmd, o->net);
+  cmd.callback([o, run] { run(*o); });
+}
+
+// --seconds of a station or a viewer: [0, 86400] s, 0 running until stopped.
+inline void check_run_seconds(double seconds) {
+  if (!(std::isfinite(seconds) && seconds >= 0.0 && seconds <= 24 * 3600.0))
+    throw InvalidParameter("--seconds", seconds, "must be in [0, 86400] s (0: until stopped)");
+}
+
+// An interval flag (--log-interval, --interval): >= 0 s, 0 meaning `zero`.
+inline void check_interval(const char* flag, double seconds, const char* zero) {
+  if (!(std::isfinite(seconds) && seconds >= 0.0))
+    throw InvalidParameter(flag, seconds, fmt::format("must be >= 0 s (0: {})", zero));
+}
+
+// True once every `interval` seconds of wall time (never for 0), for the
+// status lines the commands print while they wait.
+class Every {
+ public:
+  explicit Every(double interval) : interval_(interval), next_(std::chrono::steady_clock::now() + period()) {}
+  bool due() {
+    if (interval_ <= 0.0 || std::chrono::steady_clock::now() < next_) return false;
+    next_ += period();
+    return true;
+  }
+
+ private:
+  std::chrono::steady_clock::duration period() const {
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(interval_));
+  }
+  double interval_;  // [s]
+  std::chrono::steady_clock::time_point next_;
+};
 
 // Thread priorities under SCHED_FIFO when real-time is asked for: the
 // haptic and station loops 80 (runtime::SessionParams), the master's network

@@ -1,0 +1,57 @@
+// What the commands that run one haptic Session (run, master) share: their
+// common options, and their recording's figures as JSON and as a line.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "loop_stats_json.hpp"
+#include "stack_options.hpp"
+#include "telenano/runtime/session.hpp"
+#include "telenano/runtime/session_recording.hpp"
+
+namespace telenano::app {
+
+struct SessionRunOptions {
+  StackOptions stack;
+  double seconds = 60.0;  // longest loop time [s]
+  std::string record;     // session file to record into (empty: none)
+  bool json = false;
+};
+
+// What every session's summary says: "ticks", "seconds", "rate_hz",
+// "realtime", "missed", "period_error_us", "tick_us", "slave_peak_force_N",
+// "slave_fault".
+inline nlohmann::json session_json(runtime::Session& s) {
+  const runtime::LoopStats& st = s.stats();
+  return {{"ticks", s.ticks()},
+          {"seconds", static_cast<double>(s.ticks()) * s.period()},
+          {"rate_hz", s.params().rate_hz},
+          {"realtime", s.realtime_granted()},
+          {"missed", st.missed.load()},
+          {"period_error_us", percentiles_us(st[runtime::LoopComponent::kPeriodError])},
+          {"tick_us", percentiles_us(st[runtime::LoopComponent::kTick])},
+          {"slave_peak_force_N", s.latest().slave_status.peak_force},
+          {"slave_fault", slave::to_string(s.latest().slave_status.fault)}};
+}
+
+// "record", "samples", "dropped_samples", "max_repulsive_N", "max_attractive_N", "contact_ticks".
+inline void add_recording_json(nlohmann::json& doc, const std::string& path, const runtime::RecordingSummary& r,
+                               std::uint64_t dropped_samples) {
+  doc["record"] = path;
+  doc["samples"] = r.samples;
+  doc["dropped_samples"] = dropped_samples;
+  doc["max_repulsive_N"] = r.fz_max;
+  doc["max_attractive_N"] = r.fz_min;
+  doc["contact_ticks"] = r.contact_ticks;
+}
+
+inline std::string recording_line(const std::string& path, const runtime::RecordingSummary& r) {
+  return fmt::format("recorded {} samples into {} (Fz from {:.2f} to {:.2f} nN)\n", r.samples, path, 1e9 * r.fz_min,
+                     1e9 * r.fz_max);
+}
+
+}  // namespace telenano::app
