@@ -159,12 +159,9 @@ void run_master(const MasterOptions& o) {
               {"commands_rejected_by_slave", station.remote().last_state().commands_rejected},
               {"stopped_by", stop_signalled() ? "signal" : window_closed ? "window" : "end"}});
   if (o.gui) doc["gui"] = {{"frames", window.frames}, {"dents_shown", window.dents_shown}, {"error", window.error}};
-  runtime::RecordingSummary recording;
-  if (recorder) {
-    recording = runtime::summarize_recording(o.record);
-    add_recording_json(doc, o.record, recording, recorder->dropped_samples());
-    doc["max_hand_force_N"] = recording.max_hand_force;
-  }
+  const runtime::RecordingSummary recording = recorder ? add_recording_json(doc, o.record, *recorder)
+                                                      : runtime::RecordingSummary{};
+  if (recorder) doc["max_hand_force_N"] = recording.max_hand_force;
   if (o.json) {
     print_json(doc);
     return;

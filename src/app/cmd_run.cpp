@@ -40,12 +40,9 @@ void run_session(const SessionRunOptions& o) {
   const runtime::LoopStats& st = s.stats();
   nlohmann::json doc = session_json(s);
   doc["components_us"] = components_us(st);
-  runtime::RecordingSummary recording;
-  if (recorder) {
-    recording = runtime::summarize_recording(o.record);
-    add_recording_json(doc, o.record, recording, recorder->dropped_samples());
-    doc["events"] = recording.events;
-  }
+  const runtime::RecordingSummary recording = recorder ? add_recording_json(doc, o.record, *recorder)
+                                                      : runtime::RecordingSummary{};
+  if (recorder) doc["events"] = recording.events;
   if (o.json) {
     print_json(doc);
     return;

@@ -38,15 +38,19 @@ inline nlohmann::json session_json(runtime::Session& s) {
           {"slave_fault", slave::to_string(s.latest().slave_status.fault)}};
 }
 
-// "record", "samples", "dropped_samples", "max_repulsive_N", "max_attractive_N", "contact_ticks".
-inline void add_recording_json(nlohmann::json& doc, const std::string& path, const runtime::RecordingSummary& r,
-                               std::uint64_t dropped_samples) {
+// The recording `recorder` wrote into `path`, read back: its summary, and its
+// "record", "samples", "dropped_samples", "max_repulsive_N",
+// "max_attractive_N", "contact_ticks" in `doc`.
+inline runtime::RecordingSummary add_recording_json(nlohmann::json& doc, const std::string& path,
+                                                    const runtime::Recorder& recorder) {
+  const runtime::RecordingSummary r = runtime::summarize_recording(path);
   doc["record"] = path;
   doc["samples"] = r.samples;
-  doc["dropped_samples"] = dropped_samples;
+  doc["dropped_samples"] = recorder.dropped_samples();
   doc["max_repulsive_N"] = r.fz_max;
   doc["max_attractive_N"] = r.fz_min;
   doc["contact_ticks"] = r.contact_ticks;
+  return r;
 }
 
 inline std::string recording_line(const std::string& path, const runtime::RecordingSummary& r) {
