@@ -36,7 +36,7 @@ void BM_TipInteractionContact(benchmark::State& st) {
     x += dx;
     if (x > 1.2e-6 || x < 0.2e-6) dx = -dx;
     ti.step(map, Vec3(x, 1e-6, z0 - 2e-9), Vec3(20e-6, 0, 0), s);
-    benchmark::DoNotOptimize(s.normal_force);
+    benchmark::DoNotOptimize(s.output.normal_force);
   }
 }
 BENCHMARK(BM_TipInteractionContact);

@@ -119,7 +119,7 @@ DeformSequenceResult run_deform_sequence(const ExperimentConfig& config, const D
     f.name = names[next];
     f.tick = i;
     f.tip_S = stack.afm().truth().tip->p_ST;
-    const slave::TipInteractionState& tip = *stack.afm().truth().tip;
+    const slave::TipInteractionOutput& tip = *stack.afm().truth().tip;
     f.f_T_S = tip.normal_force * tip.normal_S;  // the contact force along the normal (friction aside)
     f.sensed = s.sensed.f_T_S;
     f.gap = tip.gap;

@@ -129,10 +129,10 @@ void SimulatedAfm::reset(const Vec3& p_fine) {
   // mode starts at rest there (xi = n_b . C F).
   interaction_.step(*map_, stage_.base_position(stage_state_), Vec3::Zero(), tip_);
   mode_state_ = CantileverModeState{};
-  mode_state_.deflection = interaction_.beam_normal().dot(tip_.u_S);
+  mode_state_.deflection = interaction_.beam_normal().dot(tip_.output.p_BT_S);
   coupling_h_ = -1.0;
   reading_.p_ST = stage_state_.coarse + stage_.sensed_position(stage_state_);
-  reading_.in_contact = tip_.md.attached;
+  reading_.in_contact = tip_.output.md.attached;
 }
 
 void SimulatedAfm::set_mode_state(double deflection, double velocity) {
@@ -171,7 +171,8 @@ void SimulatedAfm::command(const control::StageCommand& cmd) noexcept {
 }
 
 SimulatedAfmTruth SimulatedAfm::truth() const noexcept {
-  return {stage_.base_position(stage_state_), &tip_, &stage_state_, mode_ ? &mode_state_ : nullptr};
+  return {stage_.base_position(stage_state_), &tip_.output, &tip_.counters, &stage_state_,
+          mode_ ? &mode_state_ : nullptr};
 }
 
 void SimulatedAfm::substep(double h) noexcept {
@@ -235,9 +236,9 @@ void SimulatedAfm::substep(double h) noexcept {
       coupling_.compliance = interaction_.residual_compliance() + mode_state_.gamma * phi * phi.transpose();
       coupling_h_ = h;
     }
-    coupling_.u_free_S = xi_free * interaction_.mode_shape();
+    coupling_.p_BT_free_S = xi_free * interaction_.mode_shape();
     interaction_.step(*map_, stage_.base_position(stage_state_), stage_.fine_velocity(stage_state_), coupling_, tip_);
-    mode_->advance(mode_state_, interaction_.mode_shape().dot(tip_.f_T_S));
+    mode_->advance(mode_state_, interaction_.mode_shape().dot(tip_.output.f_T_S));
     normal_deflection = mode_state_.deflection;  // = n_b . u (n_b . D = 0)
   } else {
     // The last substep of a step is timed for the loop-time table (two clock
@@ -246,16 +247,16 @@ void SimulatedAfm::substep(double h) noexcept {
     interaction_.step(*map_, stage_.base_position(stage_state_), stage_.fine_velocity(stage_state_), tip_);
     if (time_force_)
       force_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-    normal_deflection = interaction_.normal_deflection(tip_.f_T_S);
+    normal_deflection = interaction_.normal_deflection(tip_.output.f_T_S);
   }
   // 5. Sensing and protection.
   const BridgeReading br =
-      sensor_.measure(normal_deflection, interaction_.lateral_deflection(tip_.f_T_S), rng_);
+      sensor_.measure(normal_deflection, interaction_.lateral_deflection(tip_.output.f_T_S), rng_);
   if (br.saturated) {
     status_.flags |= status_flags::kSensorSaturated;
     ++status_.warnings.sensor_saturations;
   }
-  const Vec3 f_est = sensor_.estimate(br.deflection, br.lateral_deflection, tip_.normal_S, p_.estimation);
+  const Vec3 f_est = sensor_.estimate(br.deflection, br.lateral_deflection, tip_.output.normal_S, p_.estimation);
   const double fmag = f_est.norm();
   status_.peak_force = std::max(status_.peak_force, fmag);
   if (fmag > max_force_) {
@@ -293,13 +294,13 @@ const SlaveStatus& SimulatedAfm::step(double dt) noexcept {
   }
   time_force_ = false;
   if (status_.fault != SlaveFault::kNone) status_.flags |= status_flags::kProbeBroken;
-  if (tip_.md.attached) status_.flags |= status_flags::kContact;
-  if (tip_.meniscus) status_.flags |= status_flags::kMeniscus;
+  if (tip_.output.md.attached) status_.flags |= status_flags::kContact;
+  if (tip_.output.meniscus) status_.flags |= status_flags::kMeniscus;
   reading_.t = stage_state_.t;
   ++reading_.sequence;
   reading_.p_ST = stage_state_.coarse + stage_.sensed_position(stage_state_);
   reading_.v_ST = stage_.sensed_velocity(stage_state_);
-  reading_.in_contact = tip_.md.attached;
+  reading_.in_contact = tip_.output.md.attached;
   return status_;
 }
 

@@ -202,7 +202,7 @@ TEST(CantileverMode, FreeRingDownHasTheModesFrequencyAndDecay) {
       EXPECT_EQ(guard.count(), 0u);
     }
     EXPECT_FALSE(afm.status().flags & status_flags::kModeUnresolved);
-    EXPECT_EQ(afm.truth().tip->jumps_in, 0u);
+    EXPECT_EQ(afm.truth().tip_counters->jumps_in, 0u);
     const double lsb = afm.sensor().lsb() * p.sensor.sensitivity;
     for (std::size_t i = 0; i < xi.size(); ++i) ASSERT_NEAR(bridge[i], xi[i], lsb) << i;
     // Zero crossings (linear interpolation: the curvature there is ~zeta, tiny).
@@ -249,20 +249,20 @@ TEST(CantileverMode, LongSubstepsGiveTheQuasiStaticCantilever) {
   for (double z = 3e-9; z > -3e-9; z -= 1e-11) {
     const double xi_free = mode.free_deflection(ms, h);
     k.compliance = ti.residual_compliance() + ms.gamma * ti.mode_shape() * ti.mode_shape().transpose();
-    k.u_free_S = xi_free * ti.mode_shape();
+    k.p_BT_free_S = xi_free * ti.mode_shape();
     ti.step(flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), qs);
     ti.step(flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), k, dyn);
-    mode.advance(ms, ti.mode_shape().dot(dyn.f_T_S));
-    ASSERT_EQ(qs.md.attached, dyn.md.attached) << z;
-    worst = std::max(worst, std::abs(qs.normal_force - dyn.normal_force));
-    EXPECT_NEAR(ms.deflection, ti.beam_normal().dot(dyn.u_S), 1e-20);
+    mode.advance(ms, ti.mode_shape().dot(dyn.output.f_T_S));
+    ASSERT_EQ(qs.output.md.attached, dyn.output.md.attached) << z;
+    worst = std::max(worst, std::abs(qs.output.normal_force - dyn.output.normal_force));
+    EXPECT_NEAR(ms.deflection, ti.beam_normal().dot(dyn.output.p_BT_S), 1e-20);
   }
   EXPECT_NEAR((k.compliance - ti.compliance()).norm(), 0.0, 1e-12 * ti.compliance().norm());
   // The residual r = g - g0 - c f of each solve is below 1e-13 m; times the
   // contact stiffness (~1e3 N/m) that bounds the force difference.
   EXPECT_LT(worst, 2e-10);
-  EXPECT_EQ(qs.jumps_in, 1u);
-  EXPECT_EQ(dyn.jumps_in, 1u);
+  EXPECT_EQ(qs.counters.jumps_in, 1u);
+  EXPECT_EQ(dyn.counters.jumps_in, 1u);
 }
 
 }  // namespace telenano::slave

@@ -208,7 +208,7 @@ TEST(SimulatedAfm, CoarseSubstepsFlagTheUnresolvedMode) {
   EXPECT_EQ(afm.status().warnings.unresolved_mode_steps, 1000u);
   EXPECT_TRUE(afm.truth().tip->md.attached);
   // At rest in contact the mode sits in the quasi-static equilibrium.
-  EXPECT_NEAR(afm.truth().mode->deflection, afm.interaction().beam_normal().dot(afm.truth().tip->u_S), 1e-15);
+  EXPECT_NEAR(afm.truth().mode->deflection, afm.interaction().beam_normal().dot(afm.truth().tip->p_BT_S), 1e-15);
   EXPECT_NEAR(afm.truth().mode->deflection, afm.interaction().normal_deflection(afm.truth().tip->f_T_S), 1e-12);
 }
 

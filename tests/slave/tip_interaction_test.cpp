@@ -103,27 +103,27 @@ TEST(TipInteraction, JumpInAndPullOffWhereTheCantileverInstabilityPredicts) {
     AllocationGuard guard;
     for (; z > -3e-9; z -= step) {
       ti.step(fx.flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), s);
-      if (s.jumped_in) jump_in_base = z;
+      if (s.output.jumped_in) jump_in_base = z;
     }
     for (; z < 15e-9; z += step) {
-      const bool was = s.md.attached;
-      const double f = s.normal_force;
+      const bool was = s.output.md.attached;
+      const double f = s.output.normal_force;
       ti.step(fx.flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), s);
-      if (was && !s.md.attached) {
+      if (was && !s.output.md.attached) {
         jump_off_base = z;
         last_attached_force = f;
       }
     }
     EXPECT_EQ(guard.count(), 0u);
-    EXPECT_EQ(s.jumps_in, 1u);
-    EXPECT_EQ(s.jumps_off, 1u);
-    EXPECT_EQ(s.solver_failures, 0u);
+    EXPECT_EQ(s.counters.jumps_in, 1u);
+    EXPECT_EQ(s.counters.jumps_off, 1u);
+    EXPECT_EQ(s.counters.solver_failures, 0u);
     EXPECT_LE(jump_in_base, h0 + 1e-15) << step;
     EXPECT_GT(jump_in_base, h0 - step - 1e-15) << step;
     EXPECT_NEAR(last_attached_force, pred.force, 0.005 * std::abs(pred.force)) << step;
     EXPECT_NEAR(jump_off_base, pred.base_gap, step + 2e-12) << step;
-    EXPECT_FALSE(s.md.attached);
-    EXPECT_NEAR(s.normal_force, 0.0, 1e-18);
+    EXPECT_FALSE(s.output.md.attached);
+    EXPECT_NEAR(s.output.normal_force, 0.0, 1e-18);
   }
 }
 
@@ -133,12 +133,12 @@ TEST(TipInteraction, EquilibriumResidualIsTiny) {
   const TipInteraction ti(fx.params, fx.cantilever);
   TipInteractionState s;
   for (double z = 2e-9; z > -10e-9; z -= 2e-11) ti.step(fx.flat, Vec3(0.3e-6, 0.4e-6, z), Vec3::Zero(), s);
-  ASSERT_TRUE(s.md.attached);
-  EXPECT_NEAR(s.gap, s.gap_undeflected + s.compliance_nn * s.normal_force, 1e-13);
-  EXPECT_GT(s.normal_force, 0.0);  // pressed 10 nm: repulsive
-  EXPECT_NEAR(s.normal_force, ti.normal_force(s.gap, true, false), 1e-15);
-  EXPECT_GT(s.contact_radius, 0.0);
-  EXPECT_NEAR(s.p_ST.z(), -10e-9 + s.u_S.z(), 3e-11);
+  ASSERT_TRUE(s.output.md.attached);
+  EXPECT_NEAR(s.output.gap, s.output.gap_undeflected + s.output.compliance_nn * s.output.normal_force, 1e-13);
+  EXPECT_GT(s.output.normal_force, 0.0);  // pressed 10 nm: repulsive
+  EXPECT_NEAR(s.output.normal_force, ti.normal_force(s.output.gap, true, false), 1e-15);
+  EXPECT_GT(s.output.contact_radius, 0.0);
+  EXPECT_NEAR(s.output.p_ST.z(), -10e-9 + s.output.p_BT_S.z(), 3e-11);
 }
 
 // A lateral sweep across a rising step: the force points along the surface
@@ -160,24 +160,24 @@ TEST(TipInteraction, LateralSweepOverAStepGivesTheForceAlongTheNormal) {
   const double z_low = surface::sample_bicubic(map, 0.1e-6, y).z;
   double z = z_low + 3e-9;
   for (; z > z_low - 2e-9; z -= 1e-11) ti.step(map, Vec3(0.1e-6, y, z), Vec3::Zero(), s);
-  ASSERT_TRUE(s.md.attached);
+  ASSERT_TRUE(s.output.md.attached);
   // Raise slightly to light contact (~0 N), then sweep in +x.
   double max_tilt = 0.0, max_fx = 0.0;
   int checked = 0;
   for (double x = 0.1e-6; x < 0.9e-6; x += 0.2e-9) {
     ti.step(map, Vec3(x, y, z), Vec3(1e-6, 0, 0), s);
-    if (!s.md.attached) break;
-    const Vec3 f = s.f_T_S;
+    if (!s.output.md.attached) break;
+    const Vec3 f = s.output.f_T_S;
     if (f.norm() > 1e-9) {
-      const double angle = std::acos(std::clamp(f.normalized().dot(s.normal_S.normalized()), -1.0, 1.0));
-      EXPECT_NEAR(angle, s.normal_force < 0 ? kPi : 0.0, 1e-6);
+      const double angle = std::acos(std::clamp(f.normalized().dot(s.output.normal_S.normalized()), -1.0, 1.0));
+      EXPECT_NEAR(angle, s.output.normal_force < 0 ? kPi : 0.0, 1e-6);
       ++checked;
     }
-    max_tilt = std::max(max_tilt, std::abs(s.normal_S.x()));
+    max_tilt = std::max(max_tilt, std::abs(s.output.normal_S.x()));
     max_fx = std::max(max_fx, std::abs(f.x()));
     if (checked % 50 == 0) {
-      const surface::ClosestPoint cp = surface::closest_point_to_sphere(map, s.p_ST + Vec3(0, 0, 30e-9), 30e-9);
-      EXPECT_NEAR(cp.separation, s.gap, 2e-11) << x;
+      const surface::ClosestPoint cp = surface::closest_point_to_sphere(map, s.output.p_ST + Vec3(0, 0, 30e-9), 30e-9);
+      EXPECT_NEAR(cp.separation, s.output.gap, 2e-11) << x;
     }
   }
   EXPECT_GT(checked, 100);
@@ -199,7 +199,7 @@ TEST(TipInteraction, SlidingContactCostsOneForceEvaluationAndAboutOneSample) {
     TipInteractionState s;
     const double y = 1e-6, z0 = surface::sample_bicubic(map, 0.2e-6, y).z;
     for (double z = z0 + 1e-9; z > z0 - 2e-9; z -= 1e-11) ti.step(map, Vec3(0.2e-6, y, z), Vec3::Zero(), s);
-    ASSERT_TRUE(s.md.attached);
+    ASSERT_TRUE(s.output.md.attached);
     const TipInteractionState before = s;
     const int substeps = 10000;
     double worst = 0.0;
@@ -209,21 +209,23 @@ TEST(TipInteraction, SlidingContactCostsOneForceEvaluationAndAboutOneSample) {
       const int k = i < substeps / 2 ? i : substeps - i;
       const double x = 0.2e-6 + 0.2e-9 * k;
       ti.step(map, Vec3(x, y, z0 - 2e-9), Vec3(i < substeps / 2 ? 20e-6 : -20e-6, 0.0, 0.0), s);
-      ASSERT_TRUE(s.md.attached) << x;
+      ASSERT_TRUE(s.output.md.attached) << x;
       if (i % 97 == 0) {
-        const Vec3 centre = s.centre_S;
+        const Vec3 centre = s.warm_start.search.centre_S;
         const surface::ClosestPoint cp = surface::closest_point_to_sphere(map, centre, 30e-9, {1e-6, surface::Interpolation::bicubic, 64, 200});
-        worst = std::max(worst, std::abs((centre - s.q_S).norm() - cp.distance));
+        worst = std::max(worst, std::abs((centre - s.output.q_S).norm() - cp.distance));
       }
     }
-    const double evals = static_cast<double>(s.force_evaluations - before.force_evaluations) / substeps;
-    const double samples = static_cast<double>(s.surface_samples - before.surface_samples) / substeps;
+    const TipInteractionCounters& now = s.counters;
+    const TipInteractionCounters& was = before.counters;
+    const double evals = static_cast<double>(now.force_evaluations - was.force_evaluations) / substeps;
+    const double samples = static_cast<double>(now.surface_samples - was.surface_samples) / substeps;
     std::printf("%zu^2 map: %.3f MD evaluations and %.3f samples a substep, %llu global searches, worst distance %.2e m\n",
-                n, evals, samples, static_cast<unsigned long long>(s.global_searches - before.global_searches), worst);
+                n, evals, samples, static_cast<unsigned long long>(now.global_searches - was.global_searches), worst);
     EXPECT_LT(evals, 1.1) << n;
     EXPECT_LT(samples, 1.6) << n;
-    EXPECT_EQ(s.global_searches, before.global_searches) << n;
-    EXPECT_EQ(s.solver_failures, 0u);
+    EXPECT_EQ(s.counters.global_searches, before.counters.global_searches) << n;
+    EXPECT_EQ(s.counters.solver_failures, 0u);
     EXPECT_LT(worst, 1e-12) << n;
   }
 }
@@ -235,10 +237,10 @@ TEST(TipInteraction, FrictionOpposesSlip) {
   TipInteractionState s;
   for (double z = 2e-9; z > -5e-9; z -= 2e-11) ti.step(fx.flat, Vec3(0.3e-6, 0.4e-6, z), Vec3::Zero(), s);
   for (int i = 0; i < 5; ++i) ti.step(fx.flat, Vec3(0.3e-6, 0.4e-6, -5e-9), Vec3(0, 2e-6, 0), s);
-  EXPECT_LT(s.friction_S.y(), 0.0);
-  const double expect = 0.3 * (s.normal_force + std::abs(ti.contact().pull_off_force()));
-  EXPECT_NEAR(-s.friction_S.y(), expect, 1e-6 * expect);
-  EXPECT_NEAR(s.friction_S.x(), 0.0, 1e-20);
+  EXPECT_LT(s.output.friction_S.y(), 0.0);
+  const double expect = 0.3 * (s.output.normal_force + std::abs(ti.contact().pull_off_force()));
+  EXPECT_NEAR(-s.output.friction_S.y(), expect, 1e-6 * expect);
+  EXPECT_NEAR(s.output.friction_S.x(), 0.0, 1e-20);
 }
 
 // A meniscus forms on contact and breaks at D_max on the way out (its own
@@ -261,18 +263,18 @@ Retract approach_and_retract(const TipInteraction& ti, const surface::HeightMap&
   double z = 5e-9;
   for (; z > -2e-9; z -= 1e-11) {
     ti.step(flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), s);
-    EXPECT_TRUE(s.md.attached || !s.meniscus) << "a meniscus before contact, at z " << z;
+    EXPECT_TRUE(s.output.md.attached || !s.output.meniscus) << "a meniscus before contact, at z " << z;
   }
-  r.formed = s.meniscus;
+  r.formed = s.output.meniscus;
   for (; z < 20e-9; z += 1e-11) {
-    const bool had = s.meniscus;
+    const bool had = s.output.meniscus;
     ti.step(flat, Vec3(0.5e-6, 0.5e-6, z), Vec3::Zero(), s);
-    r.min_force = std::min(r.min_force, s.normal_force);
-    if (!s.md.attached && s.meniscus) r.outlived_md = true;
-    if (s.meniscus) r.last_gap = s.gap;
-    if (had && !s.meniscus) r.gap_after = s.gap;
+    r.min_force = std::min(r.min_force, s.output.normal_force);
+    if (!s.output.md.attached && s.output.meniscus) r.outlived_md = true;
+    if (s.output.meniscus) r.last_gap = s.output.gap;
+    if (had && !s.output.meniscus) r.gap_after = s.output.gap;
   }
-  r.broke = !s.meniscus;
+  r.broke = !s.output.meniscus;
   return r;
 }
 }  // namespace

@@ -3,7 +3,8 @@
 // where the quasi-static eq. 2 compliance holds at every substep.
 //
 // Model. The mode's coordinate is the beam's normal deflection at the tip,
-// xi = n_b . u [m] (the d_theta of eq. 2), with the rest of the beam in static
+// xi = n_b . u [m] (the d_theta of eq. 2; u the tip's deflection p_BT_S,
+// notation.md), with the rest of the beam in static
 // equilibrium under the tip force F: u = D F + phi xi (TipInteraction::
 // mode_shape() and residual_compliance()). Then
 //   m xi'' + b xi' + kz xi = phi . F,

@@ -84,7 +84,8 @@ struct SimulatedAfmParameters {
 // model (a real instrument has no such thing).
 struct SimulatedAfmTruth {
   Vec3 p_base_S = Vec3::Zero();   // undeflected tip apex: coarse + fine + drift [m]
-  const TipInteractionState* tip = nullptr;  // contact state, gap, force, tip apex
+  const TipInteractionOutput* tip = nullptr;  // contact state, gap, force, tip apex
+  const TipInteractionCounters* tip_counters = nullptr;  // jumps, force evaluations, searches
   const PiezoStageState* stage = nullptr;
   const CantileverModeState* mode = nullptr;  // the flexural mode; null for the quasi-static cantilever
 };
@@ -110,8 +111,9 @@ class SimulatedAfm final : public Slave {
   std::int64_t force_calculation_ns() const noexcept override { return force_ns_; }
   // The dent of the attached tip: the closest surface point, -gap and the MD contact radius.
   bool indentation(TipIndentation& out) const noexcept override {
-    if (!tip_.md.attached) return false;
-    out = TipIndentation{tip_.q_S.x(), tip_.q_S.y(), -tip_.gap, tip_.contact_radius};
+    if (!tip_.output.md.attached) return false;
+    const TipInteractionOutput& t = tip_.output;
+    out = TipIndentation{t.q_S.x(), t.q_S.y(), -t.gap, t.contact_radius};
     return true;
   }
 
