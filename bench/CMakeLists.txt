@@ -9,5 +9,7 @@ foreach(_b ${_benches})
     add_executable(telenano_${_name} ${_b} $<TARGET_OBJECTS:telenano_alloc_hook>)
     target_link_libraries(telenano_${_name} PRIVATE telenano::${_mod} benchmark::benchmark_main
                           telenano_options)
+    # A module's benchmark may time its private parts (src/<module>/*.hpp).
+    target_include_directories(telenano_${_name} PRIVATE ${PROJECT_SOURCE_DIR}/src/${_mod})
   endif()
 endforeach()

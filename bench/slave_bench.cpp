@@ -4,7 +4,7 @@
 // with its first flexural mode.
 #include <benchmark/benchmark.h>
 
-#include "telenano/slave/bench_scene.hpp"
+#include "bench_scene.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 #include "telenano/surface/sampling.hpp"
 

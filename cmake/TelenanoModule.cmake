@@ -33,6 +33,8 @@ function(telenano_add_test_suite)
   add_executable(telenano_${T_NAME}_tests ${_src} $<TARGET_OBJECTS:telenano_alloc_hook>)
   target_link_libraries(telenano_${T_NAME}_tests PRIVATE ${T_DEPS} telenano_test_support
                         GTest::gtest_main telenano_options)
+  # A suite tests its module's private headers too (src/<module>/*.hpp).
+  target_include_directories(telenano_${T_NAME}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/${T_NAME})
   # GoogleTest's headers are in every test file: compile them once per suite.
   target_precompile_headers(telenano_${T_NAME}_tests PRIVATE <gtest/gtest.h>)
   set(_serial)

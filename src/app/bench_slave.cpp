@@ -1,7 +1,6 @@
-// `telenano bench slave [--json]`: one simulated-AFM substep (stage servo,
-// piezo dynamics, tip-surface equilibrium with the MD state, bridge and ADC,
-// protection) while the tip slides in contact over an atomic-step surface, on
-// a 1024^2 and a 4096^2 map. Goal: <= 1 us, so that 10 substeps fit in a
+// `telenano bench slave [--json]`: one simulated-AFM substep while the tip
+// slides in contact over an atomic-step surface (slave/substep_bench.hpp),
+// on a 1024^2 and a 4096^2 map. Goal: <= 1 us, so that 10 substeps fit in a
 // 10 kHz tick, and no growth with the map (the closest-point search is local).
 #include <iostream>
 #include <memory>
@@ -10,48 +9,21 @@
 
 #include "bench_util.hpp"
 #include "command.hpp"
-#include "telenano/slave/bench_scene.hpp"
-#include "telenano/slave/simulated_afm.hpp"
-#include "telenano/surface/sampling.hpp"
+#include "telenano/slave/substep_bench.hpp"
 
 namespace telenano::app {
 namespace {
 
-// Median time of one substep [ns] (step(dt) with substeps = 1) while scanning in contact.
-double substep_ns(const surface::HeightMap& map) {
-  slave::SimulatedAfmParameters p;
-  p.substeps = 1;
-  const double z0 = surface::sample_bicubic(map, 0.2e-6, 1e-6).z;
-  p.stage.coarse.position = Vec3(0.2e-6, 1e-6, z0 + 1e-9);
-  slave::SimulatedAfm afm(p, map);
-  control::StageCommand cmd;
-  cmd.hold = false;
-  cmd.p_ST_ref = afm.reading().p_ST;
-  const double h = 1e-5;
-  // Press into contact (~2 nm below the surface), then scan along x at 20 um/s, back and forth.
-  for (int i = 0; i < 2000; ++i) {
-    cmd.p_ST_ref.z() -= 1.5e-12;
-    afm.command(cmd);
-    afm.step(h);
-  }
-  const Vec3 start = cmd.p_ST_ref;
-  constexpr std::size_t line = 50000;  // 1 um at 20 um/s in 10 us substeps
-  return median_ns_per_call(
-      [&](std::size_t i) {
-        const std::size_t k = i % (2 * line);
-        const double s = static_cast<double>(k < line ? k : 2 * line - k) / static_cast<double>(line);
-        cmd.p_ST_ref = start + Vec3(1e-6 * s, 0.0, 0.0);
-        afm.command(cmd);
-        do_not_optimize(afm.step(h).flags);
-      },
-      2 * line, 9);
+// Median time of one substep [ns] over 9 batches of a line out and back.
+double substep_ns(std::size_t map_pixels) {
+  slave::SlidingSubstepBench bench(map_pixels);
+  return median_ns_per_call([&](std::size_t i) { do_not_optimize(bench.substep(i)); },
+                            2 * slave::SlidingSubstepBench::kLineSubsteps, 9);
 }
 
 void run(bool json) {
-  const surface::HeightMap m1 = slave::bench_steps_map(1024);
-  const double ns1 = substep_ns(m1);
-  const surface::HeightMap m4 = slave::bench_steps_map(4096);
-  const double ns4 = substep_ns(m4);
+  const double ns1 = substep_ns(1024);
+  const double ns4 = substep_ns(4096);
   if (json) {
     print_json({{"step_ns", ns1}, {"step_ns_4096", ns4}});
     return;

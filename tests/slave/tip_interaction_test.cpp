@@ -8,9 +8,9 @@
 
 #include <gtest/gtest.h>
 
+#include "bench_scene.hpp"
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/constants.hpp"
-#include "telenano/slave/bench_scene.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 #include "telenano/surface/sampling.hpp"
 #include "telenano/surface/synthetic.hpp"

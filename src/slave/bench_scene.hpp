@@ -1,6 +1,7 @@
 // The surface the slave's speed figures are measured on, shared by
-// `telenano bench slave` (src/app/bench_slave.cpp) and the Google Benchmark
-// program bench/slave_bench.cpp so that both time the same scene: a 2 um
+// `telenano bench slave` (substep_bench.cpp) and the Google Benchmark
+// program bench/slave_bench.cpp so that both time the same surface (and
+// tip_interaction_test counts the cost of a substep on it): a 2 um
 // square of 2 nm atomic steps every 100 nm (edges 5 nm wide), rising along
 // 0.3 rad, sampled n x n. A tip sliding along x crosses a step every
 // ~105 nm, so the closest-point search meets flat terraces and curved edges.
