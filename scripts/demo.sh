@@ -10,7 +10,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DTELENANO_BUILD_TESTS=OFF -DTELENANO_BUILD_BENCH=OFF >/dev/null
+  -DTELENANO_BUILD_TESTS=OFF -DTELENANO_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
 cmake --build build --target telenano
 if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -z "${TELENANO_HEADLESS:-}" ]]; then
   exec ./build/src/app/telenano gui --device virtual "$@"

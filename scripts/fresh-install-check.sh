@@ -171,7 +171,8 @@ in_root() {
 step install-deps in_root 'bash scripts/install-deps.sh --tests'
 # Unoptimised: what is checked is what the build finds, and -O0 builds in
 # about half the time of the demo's release build.
-step configure in_root 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DCMAKE_C_FLAGS_DEBUG=-O0 -DTELENANO_WERROR=ON'
+step configure in_root 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DCMAKE_C_FLAGS_DEBUG=-O0 -DTELENANO_WERROR=ON \
+  -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16'
 step build in_root "cmake --build build -j $(nproc) --target telenano"
 step help in_root 'build/src/app/telenano --help && build/src/app/telenano render --help'
 step render in_root 'build/src/app/telenano render --surface synthetic:tips,xres=64,yres=64 --view 3d \

@@ -9,26 +9,44 @@
 # Usage (as root on Debian 12):  bash scripts/test.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
+started=$SECONDS
+echo "== install-deps =="
 bash scripts/install-deps.sh --tests
 jobs=$(nproc)
 fuzz_seconds=${FUZZ_SECONDS:-20}
+# One translation unit per 16 sources: the headers (Eigen, fmt, GoogleTest)
+# are parsed once per batch, which halves a full build on 2 cores.
+unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
+# A test that hangs fails after 10 min instead of holding the job (the
+# longest test takes about 1 min under AddressSanitizer on a loaded machine).
+ctest_args=(--output-on-failure -j "$jobs" --timeout 600)
+stage_start=$SECONDS
+stage() {  # prints how long the previous stage took, then the next one's title
+  echo "   (took $((SECONDS - stage_start)) s, $((SECONDS - started)) s in all)"
+  stage_start=$SECONDS
+  echo "== $1 =="
+}
 
 if [[ -n "${TELENANO_IN_FRESH_ROOT:-}" ]]; then
-  echo "== fresh-install check: skipped, this is the fresh root it made =="
+  stage "fresh-install check: skipped, this is the fresh root it made"
 else
-  echo "== fresh-install check =="
+  stage "fresh-install check"
   bash scripts/fresh-install-check.sh
 fi
 
-echo "== release build (-Werror) =="
-cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DTELENANO_WERROR=ON >/dev/null
+stage "release build (-Werror)"
+cmake -S . -B build-ci -G Ninja -DCMAKE_BUILD_TYPE=Release -DTELENANO_WERROR=ON "${unity[@]}" >/dev/null
 cmake --build build-ci -j "$jobs"
-(cd build-ci && ctest --output-on-failure -j "$jobs")
+stage "release tests"
+(cd build-ci && ctest "${ctest_args[@]}")
 
-echo "== ASan + UBSan build =="
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTELENANO_SANITIZE=ON \
-  -DTELENANO_WERROR=ON -DTELENANO_BUILD_BENCH=OFF >/dev/null
+stage "ASan + UBSan build"
+# -O1 -g1: what AddressSanitizer recommends, with line numbers in its reports.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTELENANO_SANITIZE=ON -DTELENANO_WERROR=ON -DTELENANO_BUILD_BENCH=OFF \
+  "${unity[@]}" >/dev/null
 cmake --build build-asan -j "$jobs"
+stage "ASan + UBSan tests"
 lsan_supp="$PWD/tests/lsan.supp"   # leaks inside system libraries (fontconfig)
 # intercept_tls_get_addr=0: GCC 12's runtime takes a dynamic TLS block that
 # happens to start 16 bytes into a page for a pre-2.25 glibc header and reads
@@ -37,9 +55,10 @@ lsan_supp="$PWD/tests/lsan.supp"   # leaks inside system libraries (fontconfig)
 # use dynamic TLS. Fixed in GCC 14 / LLVM 17.
 (cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:intercept_tls_get_addr=0 \
   LSAN_OPTIONS="suppressions=$lsan_supp:print_suppressions=0" \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest --output-on-failure -j "$jobs")
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ctest "${ctest_args[@]}")
 
 if [[ -f fuzz/CMakeLists.txt ]]; then
-  echo "== fuzzing, ${fuzz_seconds} s per reader =="
+  stage "fuzzing, ${fuzz_seconds} s per reader"
   bash scripts/fuzz.sh "$fuzz_seconds"
 fi
+stage "done"

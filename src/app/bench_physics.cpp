@@ -12,7 +12,7 @@
 namespace telenano::app {
 namespace {
 
-void run(bool json) {
+void run_physics_bench(bool json) {
   const physics::MdBenchFigures f = physics::bench_md_force();
   const double fast = f.md_exact_ns, newton = f.md_newton_ns, dmt = f.dmt_ns;
   if (json) {
@@ -31,7 +31,7 @@ const RegisterBench kPhysics("physics", [](CLI::App& bench) {
   auto json = std::make_shared<bool>(false);
   auto* cmd = bench.add_subcommand("physics", "Maugis-Dugdale force per call: fast exact vs Newton vs DMT");
   cmd->add_flag("--json", *json, "Print JSON {md_exact_ns, md_newton_ns, dmt_ns}");
-  cmd->callback([json] { run(*json); });
+  cmd->callback([json] { run_physics_bench(*json); });
 });
 
 }  // namespace

@@ -21,7 +21,7 @@ double substep_ns(std::size_t map_pixels) {
                             2 * slave::SlidingSubstepBench::kLineSubsteps, 9);
 }
 
-void run(bool json) {
+void run_slave_bench(bool json) {
   const double ns1 = substep_ns(1024);
   const double ns4 = substep_ns(4096);
   if (json) {
@@ -39,7 +39,7 @@ const RegisterBench kSlave("slave", [](CLI::App& bench) {
   auto json = std::make_shared<bool>(false);
   auto* cmd = bench.add_subcommand("slave", "Simulated AFM substep on 1024^2 and 4096^2 maps");
   cmd->add_flag("--json", *json, "Print JSON {step_ns, step_ns_4096}");
-  cmd->callback([json] { run(*json); });
+  cmd->callback([json] { run_slave_bench(*json); });
 });
 
 }  // namespace

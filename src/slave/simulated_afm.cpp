@@ -12,8 +12,6 @@
 namespace telenano::slave {
 namespace {
 
-bool finite(const Vec3& v) noexcept { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-
 const surface::HeightMap& checked_map(const surface::HeightMap& map) {
   map.validate("surface");
   if (map.xy_unit != "m") throw InvalidParameter("surface.xy_unit", map.xy_unit, "must be \"m\" (topography in metres)");
@@ -153,7 +151,7 @@ void SimulatedAfm::clear_fault() {
 }
 
 void SimulatedAfm::move_coarse(const Vec3& target) noexcept {
-  if (!finite(target)) {
+  if (!target.allFinite()) {
     ++status_.warnings.rejected_commands;
     pending_flags_ |= status_flags::kCommandRejected;
     return;
@@ -162,7 +160,7 @@ void SimulatedAfm::move_coarse(const Vec3& target) noexcept {
 }
 
 void SimulatedAfm::command(const control::StageCommand& cmd) noexcept {
-  if (!finite(cmd.p_ST_ref) || !finite(cmd.v_ST_ref) || !finite(cmd.u_S)) {
+  if (!cmd.p_ST_ref.allFinite() || !cmd.v_ST_ref.allFinite() || !cmd.u_S.allFinite()) {
     ++status_.warnings.rejected_commands;
     pending_flags_ |= status_flags::kCommandRejected;
     return;

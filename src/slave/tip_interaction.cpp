@@ -6,11 +6,6 @@
 #include "telenano/core/validate.hpp"
 
 namespace telenano::slave {
-namespace {
-
-bool finite(const Vec3& v) noexcept { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
-
-}  // namespace
 
 TipInteraction::TipInteraction(const TipInteractionParameters& params, const physics::Cantilever& cantilever)
     : p_(params), contact_(params) {
@@ -37,7 +32,7 @@ void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const 
 
 void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S,
                           const TipCoupling& coupling, TipInteractionState& s) const noexcept {
-  if (!finite(coupling.p_BT_free_S) || !coupling.compliance.allFinite()) {
+  if (!coupling.p_BT_free_S.allFinite() || !coupling.compliance.allFinite()) {
     s.output.jumped_in = s.output.jumped_off = false;
     ++s.counters.non_finite_inputs;
     return;
@@ -49,7 +44,7 @@ void TipInteraction::solve(const surface::HeightMap& map, const Vec3& b_S, const
                            const Vec3& p_BT_free, TipInteractionState& s) const noexcept {
   TipInteractionOutput& out = s.output;
   out.jumped_in = out.jumped_off = false;
-  if (!finite(b_S) || !finite(v_S)) {
+  if (!b_S.allFinite() || !v_S.allFinite()) {
     ++s.counters.non_finite_inputs;
     return;
   }

@@ -14,7 +14,7 @@
 
 namespace telenano::surface {
 namespace {
-constexpr std::string_view kFormat = "ascii";
+constexpr std::string_view kAsciiFormat = "ascii";
 
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == ','; }
 }  // namespace
@@ -44,7 +44,7 @@ int detect_ascii(std::span<const std::byte> head) noexcept {
 
 SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, const AsciiOptions& options) {
   const std::string_view text = detail::as_chars(bytes);
-  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kFormat, why); };
+  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kAsciiFormat, why); };
   HeightMap m;
   m.title = "ASCII matrix";
   double xreal = 1.0, yreal = 1.0;
@@ -125,9 +125,9 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
   if (uz.factor != 1.0) {
     for (Sample& v : m.data) v = static_cast<Sample>(v * uz.factor);
   }
-  replace_non_finite(m, name, kFormat);
+  replace_non_finite(m, name, kAsciiFormat);
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kAsciiFormat);
   out.channels.push_back(std::move(m));
   return out;
 }

@@ -18,7 +18,7 @@
 
 namespace telenano::surface {
 namespace {
-constexpr std::string_view kFormat = "gsf";
+constexpr std::string_view kGsfFormat = "gsf";
 constexpr std::string_view kMagic = "Gwyddion Simple Field 1.0\n";
 
 // dst[i] = float32 LE at src + 4 i, times factor when Scale (the product is
@@ -80,7 +80,7 @@ namespace {
 // go into dest.data's storage when its capacity suffices.
 void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, HeightMap& dest) {
   const std::string_view text = detail::as_chars(bytes);
-  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kFormat, why); };
+  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kGsfFormat, why); };
   if (!text.starts_with(kMagic)) fail("no 'Gwyddion Simple Field 1.0' magic line");
   const std::size_t nul = text.find('\0');
   if (nul == std::string_view::npos) fail("header has no NUL padding (truncated?)");
@@ -168,7 +168,7 @@ void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, H
   // not finite.
   if (!convert_all(bytes.data() + data_start, m.data.data(), n, uz.factor)) {
     try {
-      replace_non_finite(m, name, kFormat);
+      replace_non_finite(m, name, kGsfFormat);
     } catch (...) {
       // No finite sample: dest becomes an empty map that keeps the storage.
       dest = HeightMap{};
@@ -183,7 +183,7 @@ void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, H
 
 SurfaceFile read_gsf(std::span<const std::byte> bytes, std::string_view name) {
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kGsfFormat);
   out.channels.emplace_back();
   read_gsf_channel(bytes, name, out.channels.back());
   return out;

@@ -18,7 +18,7 @@
 namespace telenano::surface {
 namespace {
 
-constexpr std::string_view kFormat = "gwy";
+constexpr std::string_view kGwyFormat = "gwy";
 // Deeper nesting than any Gwyddion object uses; bounds the recursion on
 // hostile input.
 constexpr int kMaxDepth = 32;
@@ -154,7 +154,7 @@ ParsedUnit field_unit(const Object& field, std::string_view comp) {
 
 HeightMap make_channel(const Object& field, int id, std::string_view name) {
   auto bad = [&](std::string_view what) {
-    throw FormatError(name, kFormat, fmt::format("channel {}: {}", id, what));
+    throw FormatError(name, kGwyFormat, fmt::format("channel {}: {}", id, what));
   };
   const Component* xres = field.find("xres", 'i');
   const Component* yres = field.find("yres", 'i');
@@ -214,16 +214,16 @@ int detect_gwy(std::span<const std::byte> head) noexcept {
 }
 
 SurfaceFile read_gwy(std::span<const std::byte> bytes, std::string_view name) {
-  detail::ByteCursor cur(bytes, name, kFormat);
+  detail::ByteCursor cur(bytes, name, kGwyFormat);
   const auto magic = detail::as_chars(cur.take(4, "magic"));
   if (magic == "GWYO") cur.fail("GWYO files of Gwyddion 1.x are not supported (re-save in Gwyddion 2)");
   if (magic != "GWYP") cur.fail("not a Gwyddion file: no GWYP magic");
   const std::unique_ptr<Object> top = parse_object(cur, 0);
   if (top->type != "GwyContainer") {
-    throw FormatError(name, kFormat, fmt::format("top object is '{}', not GwyContainer", sanitize_text(top->type)));
+    throw FormatError(name, kGwyFormat, fmt::format("top object is '{}', not GwyContainer", sanitize_text(top->type)));
   }
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kGwyFormat);
   for (const auto& c : top->comps) {
     if (c.type != 'o' || c.obj == nullptr || c.obj->type != "GwyDataField") continue;
     const auto id = channel_id(c.name, "/data");
@@ -235,10 +235,10 @@ SurfaceFile read_gwy(std::span<const std::byte> bytes, std::string_view name) {
         if (mc.type == 's') m.metadata.emplace_back(std::string(mc.name), std::string(mc.sval));
       }
     }
-    replace_non_finite(m, name, kFormat);
+    replace_non_finite(m, name, kGwyFormat);
     out.channels.push_back(std::move(m));
   }
-  if (out.channels.empty()) throw FormatError(name, kFormat, "no data field (image channel) in the file");
+  if (out.channels.empty()) throw FormatError(name, kGwyFormat, "no data field (image channel) in the file");
   std::stable_sort(out.channels.begin(), out.channels.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
   return out;
 }

@@ -18,7 +18,7 @@
 namespace telenano::surface {
 namespace {
 
-constexpr std::string_view kFormat = "nanoscope";
+constexpr std::string_view kNanoscopeFormat = "nanoscope";
 
 struct Section {
   std::string_view name;
@@ -32,7 +32,7 @@ struct Section {
   }
 };
 
-std::vector<Section> parse_header(std::string_view header) {
+std::vector<Section> parse_nanoscope_header(std::string_view header) {
   std::vector<Section> sections;
   while (!header.empty()) {
     const std::size_t eol = header.find('\n');
@@ -114,15 +114,15 @@ int detect_nanoscope(std::span<const std::byte> head) noexcept {
 
 SurfaceFile read_nanoscope(std::span<const std::byte> bytes, std::string_view name) {
   const std::string_view text = detail::as_chars(bytes);
-  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kFormat, why); };
+  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kNanoscopeFormat, why); };
   if (detect_nanoscope(bytes) == 0) fail("no '\\*File list' header");
   std::size_t end = text.find("\\*File list end");
   if (end == std::string_view::npos) end = text.find("?*File list end");
   if (end == std::string_view::npos) fail("header has no '\\*File list end' line (truncated header?)");
-  const std::vector<Section> sections = parse_header(text.substr(0, end));
+  const std::vector<Section> sections = parse_nanoscope_header(text.substr(0, end));
 
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kNanoscopeFormat);
   int next_id = 0;
   for (const auto& sec : sections) {
     if (sec.name != "Ciao image list") continue;

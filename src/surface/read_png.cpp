@@ -15,7 +15,7 @@
 namespace telenano::surface {
 namespace {
 
-constexpr std::string_view kFormat = "png";
+constexpr std::string_view kPngFormat = "png";
 
 // libpng reports errors by longjmp. Everything that libpng touches lives in
 // the frames below with trivial types only, so the jump skips no destructor;
@@ -123,7 +123,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
   if (!std::isfinite(scale.zmax) || !std::isfinite(scale.zmin)) {
     throw InvalidParameter("zmax", scale.zmax, "a PNG has no height scale: give finite zmin, zmax [m]");
   }
-  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kFormat, why); };
+  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kPngFormat, why); };
   if (detect_png(bytes) == 0) fail("no PNG signature");
   PngInput in{bytes.data(), bytes.size(), 0, {}};
   PngImage img;
@@ -161,7 +161,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
   }
   m.metadata.emplace_back("bit depth", std::to_string(img.bit_depth));
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kPngFormat);
   out.channels.push_back(std::move(m));
   return out;
 }

@@ -18,15 +18,15 @@
 namespace telenano::surface {
 namespace {
 
-constexpr std::string_view kFormat = "sxm";
+constexpr std::string_view kSxmFormat = "sxm";
 
-struct Entry {
+struct SxmEntry {
   std::string_view key;
   std::string_view value;  // every line up to the next ":KEY:" line
 };
 
-std::vector<Entry> parse_header(std::string_view header) {
-  std::vector<Entry> out;
+std::vector<SxmEntry> parse_sxm_header(std::string_view header) {
+  std::vector<SxmEntry> out;
   std::size_t value_start = 0;
   std::size_t pos = 0;
   while (pos < header.size()) {
@@ -55,14 +55,14 @@ int detect_sxm(std::span<const std::byte> head) noexcept {
 
 SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
   const std::string_view text = detail::as_chars(bytes);
-  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kFormat, why); };
+  auto fail = [&](std::string_view why) -> void { throw FormatError(name, kSxmFormat, why); };
   if (detect_sxm(bytes) == 0) fail("no ':NANONIS_VERSION:' header");
   const std::size_t end = text.find(":SCANIT_END:");
   if (end == std::string_view::npos) fail("header has no ':SCANIT_END:' (truncated?)");
   const std::size_t marker = text.find("\x1a\x04", end);
   if (marker == std::string_view::npos) fail("no 0x1A 0x04 data marker after ':SCANIT_END:' (truncated?)");
   const std::size_t data_start = marker + 2;
-  const auto entries = parse_header(text.substr(0, end));
+  const auto entries = parse_sxm_header(text.substr(0, end));
   auto find = [&](std::string_view key) -> std::optional<std::string_view> {
     for (const auto& e : entries) {
       if (e.key == key) return e.value;
@@ -171,7 +171,7 @@ SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
   }
 
   SurfaceFile out;
-  out.format = std::string(kFormat);
+  out.format = std::string(kSxmFormat);
   for (std::size_t f = 0; f < frames.size(); ++f) {
     HeightMap m;
     m.id = static_cast<int>(f);
@@ -203,7 +203,7 @@ SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
         dst[frames[f].backward ? *nx - 1 - c : c] = static_cast<Sample>(static_cast<double>(v) * u.factor);
       }
     }
-    replace_non_finite(m, name, kFormat);
+    replace_non_finite(m, name, kSxmFormat);
     out.channels.push_back(std::move(m));
   }
   return out;

@@ -12,13 +12,10 @@
 #include "telenano/core/constants.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/viewer/image.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::experiment {
 namespace {
-
-std::filesystem::path temp(const char* name) {
-  return std::filesystem::temp_directory_path() / ("telenano-plot-" + std::to_string(::getpid()) + "-" + name);
-}
 
 // A touch-like trace: the master's y (D) down 30 mm and back, Fz swinging
 // between -80 and +100 nN.
@@ -36,7 +33,7 @@ std::vector<TraceRow> trace() {
 // The paper's layout: the master motion in the top panel (y drawn blue), the
 // tip force in the bottom one (z drawn green), at the size asked for.
 TEST(Plot, DrawsTheMasterAboveAndTheForceBelowAtTheGivenSize) {
-  const auto path = temp("force.png");
+  const auto path = test::temp_path("force.png");
   plot_force_figure(trace(), {"a touch", {1}, {2}, 800, 600}, path);
   const viewer::RgbaImage im = viewer::read_png(path);
   std::filesystem::remove(path);
@@ -63,7 +60,7 @@ TEST(Plot, DrawsTheMasterAboveAndTheForceBelowAtTheGivenSize) {
 TEST(Plot, RefusesATooShortTraceAndAnUnwritablePath) {
   std::vector<TraceRow> one(1);
   try {
-    plot_force_figure(one, {"x", {1}, {2}}, temp("one.png"));
+    plot_force_figure(one, {"x", {1}, {2}}, test::temp_path("one.png"));
     FAIL() << "a one-row trace accepted";
   } catch (const InvalidParameter& e) {
     EXPECT_EQ(e.parameter(), "trace");

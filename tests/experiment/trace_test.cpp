@@ -12,13 +12,10 @@
 #include <gtest/gtest.h>
 
 #include "telenano/core/error.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::experiment {
 namespace {
-
-std::filesystem::path temp(const char* name) {
-  return std::filesystem::temp_directory_path() / ("telenano-trace-" + std::to_string(::getpid()) + "-" + name);
-}
 
 runtime::StackConfig small() {
   runtime::StackConfig c;
@@ -59,7 +56,7 @@ TEST(Trace, TheCsvNamesItsColumnsAndKeepsEveryDigit) {
   r.gap = 1e-10;
   r.base_height = -2e-10;
   r.contact = true;
-  const auto path = temp("trace.csv");
+  const auto path = test::temp_path("trace.csv");
   write_trace_csv({r, r}, path);
   std::ifstream f(path);
   std::string header, line;

@@ -7,16 +7,16 @@
 namespace telenano::net {
 namespace {
 
-constexpr std::int64_t kMs = 1000000;  // [ns]
+constexpr std::int64_t kMillisecondNs = 1000000;  // [ns]
 
 TEST(LinkMonitor, CountsLostLateAndGapsFromTheSequence) {
   LinkMonitor m(LinkParams{});  // 20 ms timeout, 3 ms gap
-  std::int64_t t = 1000 * kMs;
+  std::int64_t t = 1000 * kMillisecondNs;
   for (std::uint64_t seq : {1, 2, 3, 6, 7, 5, 8}) {  // 4 and 5 missing, then 5 arrives late
     m.on_receive(11, seq, t);
-    t += kMs;
+    t += kMillisecondNs;
   }
-  m.on_receive(11, 9, t + 4 * kMs);  // 5 ms after the previous: a gap
+  m.on_receive(11, 9, t + 4 * kMillisecondNs);  // 5 ms after the previous: a gap
   const LinkSnapshot s = m.snapshot();
   EXPECT_EQ(s.received, 8u);
   EXPECT_EQ(s.lost, 2u);
@@ -29,13 +29,13 @@ TEST(LinkMonitor, CountsLostLateAndGapsFromTheSequence) {
 
 TEST(LinkMonitor, ALinkLossIsCountedOnceAndItsEndAsAReconnect) {
   LinkMonitor m(LinkParams{});
-  m.on_receive(3, 1, 100 * kMs);
-  EXPECT_TRUE(m.check(110 * kMs));
-  EXPECT_TRUE(m.check(120 * kMs));   // exactly the timeout: still up
-  EXPECT_FALSE(m.check(121 * kMs));  // past it: lost
-  EXPECT_FALSE(m.check(200 * kMs));
+  m.on_receive(3, 1, 100 * kMillisecondNs);
+  EXPECT_TRUE(m.check(110 * kMillisecondNs));
+  EXPECT_TRUE(m.check(120 * kMillisecondNs));   // exactly the timeout: still up
+  EXPECT_FALSE(m.check(121 * kMillisecondNs));  // past it: lost
+  EXPECT_FALSE(m.check(200 * kMillisecondNs));
   EXPECT_EQ(m.snapshot().link_losses, 1u);
-  m.on_receive(3, 2, 300 * kMs);
+  m.on_receive(3, 2, 300 * kMillisecondNs);
   const LinkSnapshot s = m.snapshot();
   EXPECT_TRUE(s.up);
   EXPECT_EQ(s.reconnects, 1u);
@@ -45,15 +45,15 @@ TEST(LinkMonitor, ALinkLossIsCountedOnceAndItsEndAsAReconnect) {
 
 TEST(LinkMonitor, AnAnnouncedEndIsACloseNotALoss) {
   LinkMonitor m(LinkParams{});
-  m.on_receive(3, 1, 100 * kMs);
+  m.on_receive(3, 1, 100 * kMillisecondNs);
   m.expect_end();
-  EXPECT_FALSE(m.check(200 * kMs));
+  EXPECT_FALSE(m.check(200 * kMillisecondNs));
   LinkSnapshot s = m.snapshot();
   EXPECT_EQ(s.link_losses, 0u);
   EXPECT_EQ(s.closes, 1u);
   // The next silence is a loss again.
-  m.on_receive(3, 2, 300 * kMs);
-  EXPECT_FALSE(m.check(400 * kMs));
+  m.on_receive(3, 2, 300 * kMillisecondNs);
+  EXPECT_FALSE(m.check(400 * kMillisecondNs));
   s = m.snapshot();
   EXPECT_EQ(s.link_losses, 1u);
   EXPECT_EQ(s.closes, 1u);
@@ -61,9 +61,9 @@ TEST(LinkMonitor, AnAnnouncedEndIsACloseNotALoss) {
 
 TEST(LinkMonitor, ARestartedPeerStartsItsSequenceAfresh) {
   LinkMonitor m(LinkParams{});
-  m.on_receive(1, 500, 1 * kMs);
-  m.on_receive(2, 1, 2 * kMs);  // a new run: seq 1 is no reordering, 501.. not lost
-  m.on_receive(2, 2, 3 * kMs);
+  m.on_receive(1, 500, 1 * kMillisecondNs);
+  m.on_receive(2, 1, 2 * kMillisecondNs);  // a new run: seq 1 is no reordering, 501.. not lost
+  m.on_receive(2, 2, 3 * kMillisecondNs);
   const LinkSnapshot s = m.snapshot();
   EXPECT_EQ(s.lost, 0u);
   EXPECT_EQ(s.late, 0u);

@@ -30,6 +30,7 @@
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::net::test {
 
@@ -108,9 +109,7 @@ inline MasterStationParams touch_master() {
   return p;
 }
 
-inline std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("telenano-net-" + std::to_string(::getpid()) + "-" + name);
-}
+using telenano::test::temp_path;
 
 // Runs a master station to its end with its session recorded; returns the recording.
 inline runtime::Recording run_recorded(MasterStation& m, const std::filesystem::path& file) {

@@ -1,4 +1,5 @@
 #include "telenano/runtime/recorder_export.hpp"
+#include "temp_path.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -32,12 +33,8 @@ Recording small_recording() {
   return r;
 }
 
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
-}
-
 TEST(RecorderExport, CsvHasAHeaderAndOneRowPerTickAtFullPrecision) {
-  const auto out = temp("export.csv");
+  const auto out = test::temp_path("export.csv");
   const auto events = export_csv(small_recording(), out);
   std::ifstream in(out);
   std::string header, row0, row1, row2, extra;
@@ -63,7 +60,7 @@ TEST(RecorderExport, CsvHasAHeaderAndOneRowPerTickAtFullPrecision) {
 #if TELENANO_HAVE_HDF5
 TEST(RecorderExport, Hdf5ReadsBackWithTheHdf5Library) {
   ASSERT_TRUE(has_hdf5());
-  const auto out = temp("export.h5");
+  const auto out = test::temp_path("export.h5");
   export_hdf5(small_recording(), out);
   const hid_t f = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   ASSERT_GE(f, 0);

@@ -14,18 +14,15 @@
 #include "telenano/master/simulated_hand.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/recorder_format.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::runtime {
 namespace {
 
-std::filesystem::path temp_file(const std::string& name) {
-  return std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".tnsess");
-}
-
 // A session of `samples` samples in one block (the recorder is never
 // started, so stop() writes everything in its final drain).
 std::filesystem::path write_session(const std::string& name, std::size_t samples) {
-  const auto path = temp_file(name);
+  const auto path = test::temp_path(name + ".tnsess");
   Recorder rec(path, RecorderParams{});
   for (std::size_t i = 0; i < samples; ++i) {
     LoopSample s;
@@ -79,7 +76,7 @@ TEST(RecorderReader, CorruptPayloadDropsTheBlockAndEverythingAfter) {
 }
 
 TEST(RecorderReader, RejectsWhatIsNotASession) {
-  const auto path = temp_file("notasession");
+  const auto path = test::temp_path("notasession.tnsess");
   {
     std::ofstream out(path, std::ios::binary);
     out << std::string(300, 'x');
@@ -92,7 +89,7 @@ TEST(RecorderReader, RejectsWhatIsNotASession) {
     EXPECT_NE(std::string(e.what()).find("bad magic"), std::string::npos);
     EXPECT_EQ(e.path(), path.string());
   }
-  EXPECT_THROW(read_recording(temp_file("missing")), FileError);
+  EXPECT_THROW(read_recording(test::temp_path("missing.tnsess")), FileError);
   std::filesystem::remove(path);
 }
 
@@ -112,7 +109,7 @@ TEST(RecorderReader, ReplayReproducesARecordedSession) {
   constexpr double dt = 1e-3;
   constexpr int n = 2000;
 
-  const auto path = temp_file("replay");
+  const auto path = test::temp_path("replay.tnsess");
   std::vector<ControlOutput> recorded(n);
   {
     test::StagePlant plant;

@@ -16,13 +16,10 @@
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::runtime {
 namespace {
-
-std::filesystem::path temp_file(const std::string& name) {
-  return std::filesystem::temp_directory_path() / (name + "-" + std::to_string(::getpid()) + ".tnsess");
-}
 
 LoopSample numbered(std::uint64_t i, double rate) {
   LoopSample s;
@@ -35,7 +32,7 @@ LoopSample numbered(std::uint64_t i, double rate) {
 }
 
 TEST(Recorder, RoundTripsSamplesAndEventsBitForBit) {
-  const auto path = temp_file("roundtrip");
+  const auto path = test::temp_path("roundtrip.tnsess");
   {
     RecorderParams p;
     p.description = "round trip";
@@ -67,7 +64,7 @@ TEST(Recorder, RoundTripsSamplesAndEventsBitForBit) {
 
 TEST(Recorder, PushIsAllocationFreeAndDropsAreCountedAndRecorded) {
   ASSERT_TRUE(alloc_hook_installed());
-  const auto path = temp_file("drops");
+  const auto path = test::temp_path("drops.tnsess");
   {
     RecorderParams p;
     p.sample_capacity = 64;
@@ -93,7 +90,7 @@ TEST(Recorder, PushIsAllocationFreeAndDropsAreCountedAndRecorded) {
 // The child records at 1 kHz in real time until it is killed with SIGKILL;
 // the file must open, hold contiguous samples, and lose at most 100 ms of them.
 TEST(Recorder, SigkillLosesAtMost100msAndTheFileStillOpens) {
-  const auto path = temp_file("sigkill");
+  const auto path = test::temp_path("sigkill.tnsess");
   constexpr double kRate = 1000.0;
   auto* pushed = static_cast<std::atomic<std::uint64_t>*>(
       mmap(nullptr, sizeof(std::atomic<std::uint64_t>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
@@ -137,7 +134,7 @@ TEST(Recorder, SigkillLosesAtMost100msAndTheFileStillOpens) {
 TEST(Recorder, RefusesBadParameters) {
   RecorderParams p;
   p.flush_period = 0.2;  // > 50 ms would break the 100 ms loss bound
-  EXPECT_THROW(Recorder(temp_file("bad"), p), InvalidParameter);
+  EXPECT_THROW(Recorder(test::temp_path("bad.tnsess"), p), InvalidParameter);
   EXPECT_THROW(Recorder("/nonexistent-dir/x.tnsess", RecorderParams{}), FileError);
 }
 

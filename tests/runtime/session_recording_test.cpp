@@ -10,14 +10,10 @@
 #include "telenano/core/error.hpp"
 #include "telenano/runtime/recorder_format.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::runtime {
 namespace {
-
-std::filesystem::path temp_file(const char* name) {
-  return std::filesystem::temp_directory_path() /
-         (std::string("telenano_session_recording_") + name + "_" + std::to_string(::getpid()) + ".tnrec");
-}
 
 StackConfig small_config() {
   StackConfig c;
@@ -27,7 +23,7 @@ StackConfig small_config() {
 }
 
 TEST(SessionRecording, RecordsTheTicksRunWhileAttached) {
-  const auto path = temp_file("ticks");
+  const auto path = test::temp_path("ticks.tnrec");
   TeleopStack stack(small_config());
   Session& s = stack.session();
   auto recorder = start_recording(s, path, "a test run");
@@ -46,7 +42,7 @@ TEST(SessionRecording, RecordsTheTicksRunWhileAttached) {
 }
 
 TEST(SessionRecording, ALongDescriptionIsCutToTheFormatsLimit) {
-  const auto path = temp_file("long");
+  const auto path = test::temp_path("long.tnrec");
   TeleopStack stack(small_config());
   Session& s = stack.session();
   auto recorder = start_recording(s, path, std::string(500, 'd'));
@@ -56,7 +52,7 @@ TEST(SessionRecording, ALongDescriptionIsCutToTheFormatsLimit) {
 }
 
 TEST(SessionRecording, ASecondRecorderIsRefused) {
-  const auto a = temp_file("a"), b = temp_file("b");
+  const auto a = test::temp_path("a.tnrec"), b = test::temp_path("b.tnrec");
   TeleopStack stack(small_config());
   Session& s = stack.session();
   auto first = start_recording(s, a, "first");

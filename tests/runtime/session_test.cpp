@@ -16,6 +16,7 @@
 #include "telenano/core/realtime.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::runtime {
 namespace {
@@ -36,11 +37,6 @@ StackConfig quiet_config() {
   c.afm.sensor.electronic_noise = 0.0;
   c.afm.sensor.temperature = 0.0;
   return c;
-}
-
-std::filesystem::path temp_file(const char* name) {
-  return std::filesystem::temp_directory_path() / (std::string("telenano_session_") + name + "_" +
-                                                   std::to_string(::getpid()) + ".tnrec");
 }
 
 using test::run_without_system_calls;
@@ -89,7 +85,7 @@ TEST(Session, TicksAllocateNothingWhileRecordingAndDeforming) {
   StackConfig c = quiet_config();
   c.plastic_marks = true;  // the haptic thread's deformer is in the tick too
   TeleopStack stack(c);
-  const auto path = temp_file("alloc");
+  const auto path = test::temp_path("alloc.tnrec");
   Recorder recorder(path, RecorderParams{});
   recorder.start();
   Session& s = stack.session();
@@ -145,7 +141,7 @@ void warm_sanitizers() {
 TEST(Session, TicksMakeNoSystemCallSoNoIoAndNoBlockingLock) {
   warm_sanitizers();
   TeleopStack stack(quiet_config());
-  const auto path = temp_file("seccomp");
+  const auto path = test::temp_path("seccomp.tnrec");
   Recorder recorder(path, RecorderParams{});  // not started: the child only pushes
   stack.session().attach_recorder(recorder);
   const SandboxResult ok = run_without_system_calls([&] {
@@ -236,7 +232,7 @@ TEST(Session, PauseHoldsTheStageAndEndsForces) {
 }
 
 TEST(Session, ReplayOfARecordingReproducesTheSlave) {
-  const auto path = temp_file("replay");
+  const auto path = test::temp_path("replay.tnrec");
   std::vector<Triple> original;
   {
     TeleopStack stack(quiet_config());

@@ -16,7 +16,8 @@ namespace telenano::test {
 volatile long& forbidden_call();
 
 // Installs the filter on the calling thread: every system call but reading
-// the clock, exiting and returning from the trap's handler is trapped; the
+// the clock, exiting, returning from the trap's handler and querying the
+// signal stack (AddressSanitizer does) is trapped; the
 // trap records the call in forbidden_call() and exits the process with code
 // kForbiddenCallExit. False when the kernel refuses the filter.
 bool forbid_system_calls_on_this_thread();

@@ -110,8 +110,4 @@ CliResult run_cli(const std::string& exe, const std::vector<std::string>& args) 
   return finish_cli(p);
 }
 
-std::filesystem::path temp_path(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("telenano-" + std::to_string(::getpid()) + "-" + name);
-}
-
 }  // namespace telenano::test

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "temp_path.hpp"
+
 namespace telenano::test {
 
 struct CliResult {
@@ -35,8 +37,5 @@ CliResult finish_cli(CliProcess& p);
 bool wait_for_stderr(CliProcess& p, const std::string& needle, double seconds, std::size_t from = 0);
 // Reads what a started command has written so far, without waiting.
 void drain_output(CliProcess& p);
-
-// A path in the temporary folder unique to this test process: telenano-<pid>-<name>.
-std::filesystem::path temp_path(const std::string& name);
 
 }  // namespace telenano::test
