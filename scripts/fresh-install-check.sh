@@ -161,11 +161,15 @@ else
 fi
 cp -a "$shared/." "$root/work/shared/"
 
-# Runs a shell command in the root, in /work/main, with a clean environment.
+# Runs a shell command in the root, in /work/main, with a clean environment;
+# with offline=1 in a network namespace of its own that has only a loopback.
+offline=0
 in_root() {
-  chroot "$root" /usr/bin/env -i HOME=/root LANG=C.UTF-8 TERM=dumb DEBIAN_FRONTEND=noninteractive \
+  local net=() lo=""
+  if ((offline)); then net=(unshare --net) lo="ip link set lo up && "; fi
+  "${net[@]}" chroot "$root" /usr/bin/env -i HOME=/root LANG=C.UTF-8 TERM=dumb DEBIAN_FRONTEND=noninteractive \
     PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin TELENANO_IN_FRESH_ROOT=1 \
-    ${CI:+CI="$CI"} bash -euo pipefail -c "cd /work/main && $1"
+    ${CI:+CI="$CI"} bash -euo pipefail -c "cd /work/main && $lo$1"
 }
 
 step install-deps in_root 'bash scripts/install-deps.sh --tests'
@@ -189,6 +193,10 @@ step test-tools in_root 'for t in xvfb-run xauth Xvfb ip tc iptables gwyddion cl
   clang++ -fsanitize=fuzzer,address,undefined /tmp/f.cpp -o /tmp/f && /tmp/f -runs=1'
 
 if ((full)); then
+  # Installed, the two commands need no network; offline, what they open on
+  # 127.0.0.1 (DDS, the GUI tests' X servers) meets nothing of this machine's,
+  # so the check can run beside the machine's own test run.
+  offline=1
   step demo in_root 'TELENANO_HEADLESS=1 bash scripts/demo.sh --out /tmp/demo'
   step tests in_root 'bash scripts/test.sh'
 fi

@@ -20,7 +20,7 @@ unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
 # A test that hangs fails after 10 min instead of holding the job (the
 # longest test takes about 1 min under AddressSanitizer on a loaded machine).
 ctest_args=(--output-on-failure -j "$jobs" --timeout 600)
-stage_start=$SECONDS
+stage_start=$started
 stage() {  # prints how long the previous stage took, then the next one's title
   echo "   (took $((SECONDS - stage_start)) s, $((SECONDS - started)) s in all)"
   stage_start=$SECONDS
@@ -41,9 +41,10 @@ stage "release tests"
 (cd build-ci && ctest "${ctest_args[@]}")
 
 stage "ASan + UBSan build"
-# -O1 -g1: what AddressSanitizer recommends, with line numbers in its reports.
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g1" -DTELENANO_SANITIZE=ON -DTELENANO_WERROR=ON -DTELENANO_BUILD_BENCH=OFF \
+# -g1: line numbers in the reports, without the full debug information that
+# slows the build. -O2: the stations' ticks stay within their 1 ms period.
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" \
+  -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O2 -g1" -DTELENANO_SANITIZE=ON -DTELENANO_WERROR=ON -DTELENANO_BUILD_BENCH=OFF \
   "${unity[@]}" >/dev/null
 cmake --build build-asan -j "$jobs"
 stage "ASan + UBSan tests"

@@ -26,6 +26,7 @@ using telenano::test::CliResult;
 using telenano::test::finish_cli;
 using telenano::test::run_cli;
 using telenano::test::start_cli;
+using telenano::test::temp_path;
 
 const char* kSurface = "synthetic:tips,xres=128,yres=128";
 
@@ -47,12 +48,12 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
   return a;
 }
 
-std::filesystem::path temp(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("telenano-netcli-" + std::to_string(::getpid()) + "-" + name);
-}
+// The stations run with --no-realtime: a SCHED_FIFO loop whose tick
+// outlasts its period (AddressSanitizer on a loaded machine) would starve
+// its own DDS threads. What is asserted is what happened, not how promptly.
 
 TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewerWatches) {
-  const auto ref_file = temp("ref.tnrec");
+  const auto ref_file = temp_path("ref.tnrec");
   const CliResult ref = run_cli(TELENANO_EXE, {"run", "--surface", kSurface, "--record", ref_file.string(), "--json"});
   ASSERT_EQ(ref.exit_code, 0) << ref.err;
   std::filesystem::remove(ref_file);
@@ -60,14 +61,14 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
 
   const auto net = net_args("touch");
   auto slave = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--seconds", "60", "--json",
+    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds", "60", "--json",
                                                           "--log-interval", "0"} + net);
   });
   auto viewer = std::async(std::launch::async, [&] {
     return run_cli(TELENANO_EXE, std::vector<std::string>{"watch", "--seconds", "9", "--interval", "0", "--json"} + net);
   });
-  const auto rec = temp("net.tnrec");
-  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--device", "scripted", "--record",
+  const auto rec = temp_path("net.tnrec");
+  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "scripted", "--record",
                                                                      rec.string(), "--json", "--stop-slave"} + net);
   const CliResult s = slave.get();
   const CliResult w = viewer.get();
@@ -121,10 +122,10 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
 
 TEST(NetCli, BothStationsStopCleanlyOnSigtermAndSigint) {
   const auto net = net_args("signal");
-  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--json",
+  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--json",
                                                                 "--log-interval", "0.05"} + net);
   // The virtual device without its GUI holds still: the run lasts until the signal.
-  auto master = start_cli(TELENANO_EXE, std::vector<std::string>{"master", "--device", "virtual",
+  auto master = start_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "virtual",
                                                                  "--seconds", "60", "--json", "--log-interval", "0"} +
                                             net);
   // Connected (it says so once the station answered), then a moment of the session.
@@ -153,7 +154,7 @@ TEST(NetCli, BothStationsStopCleanlyOnSigtermAndSigint) {
 }
 
 TEST(NetCli, TheSlaveReadsAnExperimentConfigAndItsFlagsOverrideIt) {
-  const auto cfg = temp("station.toml");
+  const auto cfg = temp_path("station.toml");
   std::ofstream(cfg) << "[loop]\nrate_hz = 2000\nseed = 7\n[surface]\nclearance = 30e-9\n";
   CliResult r = run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--config", cfg.string(),
                                                                "--seconds", "0.3", "--json", "--log-interval", "0"} +
@@ -213,12 +214,12 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
   }
   const auto net = net_args("gui");
   auto slave = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--seconds", "60", "--json",
+    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds", "60", "--json",
                                                           "--log-interval", "0"} + net);
   });
-  const auto shot = temp("master-gui.png");
-  const auto rec = temp("master-gui.tnrec");
-  const CliResult m = run_cli("/usr/bin/env", in_window(std::vector<std::string>{"master", "--gui", "--device", "scripted",
+  const auto shot = temp_path("master-gui.png");
+  const auto rec = temp_path("master-gui.tnrec");
+  const CliResult m = run_cli("/usr/bin/env", in_window(std::vector<std::string>{"master", "--no-realtime", "--gui", "--device", "scripted",
                                                                                  "--json", "--stop-slave", "--record",
                                                                                  rec.string(), "--screenshot",
                                                                                  shot.string()} + net));
@@ -249,10 +250,10 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
 
 TEST(NetCli, AViewSurfaceThatIsNotTheStationsIsRefusedNamingBoth) {
   const auto net = net_args("viewsurface");
-  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--json",
+  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--json",
                                                                 "--log-interval", "0"} + net);
   // Checked before any window opens: no display needed.
-  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--gui", "--view-surface",
+  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--gui", "--view-surface",
                                                                      "synthetic:tips,xres=64,yres=64"} + net);
   ::kill(slave.pid, SIGTERM);
   const CliResult s = finish_cli(slave);

@@ -50,6 +50,11 @@ inline SlaveStationParams touch_station(double cap = 30.0) {
   SlaveStationParams p;
   p.stack.surface = "synthetic:tips,xres=128,yres=128";
   p.stack.session.duration = cap;
+  // Fair scheduling: a SCHED_FIFO loop whose tick outlasts its period (an
+  // AddressSanitizer build on a loaded machine) would starve the DDS threads
+  // of its process and the other tests. What is asserted is what happened,
+  // not how promptly.
+  p.stack.session.realtime = false;
   return p;
 }
 
@@ -103,6 +108,7 @@ inline Touch in_process_touch() {
 inline MasterStationParams touch_master() {
   MasterStationParams p;
   p.stack.device = "scripted";
+  p.stack.session.realtime = false;  // as the station's
   p.stack.session.stop_when_device_finishes = true;
   p.stack.session.duration = 20.0;
   p.connect_timeout = 20.0;
