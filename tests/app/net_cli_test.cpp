@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
+#include "sanitized.hpp"
 #include "samples.hpp"
 
 namespace {
@@ -80,6 +81,7 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
   const auto mj = nlohmann::json::parse(m.out);
   EXPECT_EQ(mj["ticks"].get<int>(), 4501);
   EXPECT_EQ(mj["samples"].get<int>(), 4501);
+  if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
   EXPECT_GT(mj["contact_ticks"].get<int>(), 0);
   // The paper's pull-off, about -80 nN, as `telenano run` gives it in one
   // process: at the station within the noise; at the master and the viewer
@@ -232,6 +234,7 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
   // (about -80 nN; the headless run above gives the in-process one within 3 nN).
   EXPECT_EQ(mj["ticks"].get<int>(), 4501);
   EXPECT_EQ(mj["stopped_by"], "end") << "the window closes when the session ends";
+  if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
   EXPECT_NEAR(mj["max_attractive_N"].get<double>(), -80e-9, 12e-9);
   const auto sj = nlohmann::json::parse(s.out);
   EXPECT_NEAR(sj["max_attractive_N"].get<double>(), -80e-9, 12e-9);

@@ -12,6 +12,7 @@
 
 #include "net_fixture.hpp"
 #include "no_system_calls.hpp"
+#include "sanitized.hpp"
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
@@ -34,6 +35,7 @@ TEST(RemoteSlave, TheZTouchOverTwoProcessesGivesTheInProcessPullOff) {
 
   const test::Touch net = test::touch_of(rec);
   EXPECT_EQ(net.ticks, 4501u);  // the scripted motion: 2 + 0.5 + 2 s at 1 kHz
+  if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
   EXPECT_GT(net.contact_ticks, 0u) << "the tip touched";
   EXPECT_EQ(rec.samples.back().contact, 0u) << "and came off again";
   // The pull-off of the paper's silicon pair, about -80 nN, as in one process;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "net_fixture.hpp"
+#include "sanitized.hpp"
 
 namespace telenano::net {
 namespace {
@@ -87,6 +88,7 @@ TEST(Watcher, TwoViewersWatchATouchWithoutDisturbingIt) {
   // The session is the one of a single process...
   const test::Touch net = test::touch_of(rec);
   EXPECT_EQ(net.ticks, 4501u);
+  if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
   EXPECT_NEAR(st.fz_min, reference.pull_off, 3e-9);
   EXPECT_NEAR(net.pull_off, reference.pull_off, test::kMissedStatesForce);
   EXPECT_EQ(master.remote().last_state().commands_rejected, 0u);  // viewers write nothing
