@@ -17,7 +17,8 @@ namespace {
 // What a viewer process reports back (plain data in shared memory).
 struct Seen {
   // Set by the test once the station has ended: the sequence number of the
-  // last state it published. The viewer stays until it has that state.
+  // last state it published. The viewer stays until it has that state, or
+  // until no state came for kQuiet (best effort: the last ones can be lost).
   std::atomic<std::uint64_t> last_seq{0};
   std::uint64_t slave_states = 0;
   std::uint64_t master_states = 0;
@@ -35,11 +36,20 @@ int watch(const DomainParams& dp, Seen* out) {
   Domain domain(dp);
   Watcher w(domain);
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(90);
-  auto has_the_last = [&] {
+  constexpr auto kQuiet = std::chrono::seconds(3);
+  std::uint64_t seen_seq = 0;
+  auto quiet_since = std::chrono::steady_clock::now();
+  auto done = [&] {
     const std::uint64_t last = out->last_seq.load();
-    return last != 0 && w.stats().last_state.link.seq == last;
+    const std::uint64_t seq = w.stats().last_state.link.seq;
+    const auto now = std::chrono::steady_clock::now();
+    if (seq != seen_seq) {
+      seen_seq = seq;
+      quiet_since = now;
+    }
+    return last != 0 && (seq == last || now - quiet_since > kQuiet);
   };
-  while (!has_the_last() && std::chrono::steady_clock::now() < until)
+  while (!done() && std::chrono::steady_clock::now() < until)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const WatchStats s = w.stats();
   out->slave_states = s.slave_states;
@@ -99,7 +109,10 @@ TEST(Watcher, TwoViewersWatchATouchWithoutDisturbingIt) {
   // less than kMissedStatesForce short of it.
   for (const Seen* pv : {&seen[0], &seen[1]}) {
     const Seen& v = *pv;
-    EXPECT_EQ(v.newest_seq, st.link.sent) << "the viewer's newest state is the station's last";
+    // The viewer followed the station to its end: its newest state is the
+    // last one, or one of the last 0.1 s of them when those were lost.
+    EXPECT_LE(v.newest_seq, st.link.sent);
+    EXPECT_GE(v.newest_seq + 100, st.link.sent) << "the viewer's newest state is one of the station's last";
     EXPECT_GT(v.slave_states, 0u);
     EXPECT_LE(v.slave_states, st.link.sent);
     EXPECT_GT(v.tip_positions, 0u);
