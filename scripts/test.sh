@@ -15,7 +15,7 @@ bash scripts/install-deps.sh --tests
 jobs=$(nproc)
 fuzz_seconds=${FUZZ_SECONDS:-20}
 # One translation unit per 16 sources: the headers (Eigen, fmt, GoogleTest)
-# are parsed once per batch, which halves a full build on 2 cores.
+# are parsed once per batch (a full release build: about 6 min on 2 cores).
 unity=(-DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16)
 # A test that hangs fails after 10 min instead of holding the job (the
 # longest test takes about 1 min under AddressSanitizer on a loaded machine).
