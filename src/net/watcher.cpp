@@ -46,30 +46,33 @@ WatchStats Watcher::stats() const {
 namespace {
 
 // Every waiting message of `reader` to `on_message`, under the watcher's
-// mutex, once the watcher is ready (a listener may fire while it is built).
+// mutex, once the watcher is ready. A listener may fire while the watcher is
+// built, before every reader exists: the pointer is read only once ready_
+// says all of them are made.
 template <class M, class F>
-void drain(std::mutex& mutex, const std::atomic<bool>& ready, Reader<M>& reader, F&& on_message) {
+void drain(std::mutex& mutex, const std::atomic<bool>& ready, const std::unique_ptr<Reader<M>>& reader,
+           F&& on_message) {
   std::lock_guard<std::mutex> lock(mutex);
   if (!ready.load(std::memory_order_acquire)) return;
   M m;
-  while (reader.take(m)) on_message(m);
+  while (reader->take(m)) on_message(m);
 }
 
 }  // namespace
 
 void Watcher::on_configs() {
-  drain(mutex_, ready_, *station_reader_, [this](const StationConfigMessage& sc) {
+  drain(mutex_, ready_, station_reader_, [this](const StationConfigMessage& sc) {
     stats_.station = sc;
     stats_.have_station = true;
   });
-  drain(mutex_, ready_, *master_config_reader_, [this](const MasterConfigMessage& mc) {
+  drain(mutex_, ready_, master_config_reader_, [this](const MasterConfigMessage& mc) {
     stats_.master = mc;
     stats_.have_master = true;
   });
 }
 
 void Watcher::on_slave_state() {
-  drain(mutex_, ready_, *state_reader_, [this](const StateMessage& s) {
+  drain(mutex_, ready_, state_reader_, [this](const StateMessage& s) {
     monitor_.on_receive(s.link.session, s.link.seq, monotonic_ns());
     if (stats_.slave_states == 0) stats_.fz_min = stats_.fz_max = s.reading.f_T_S.z();
     stats_.fz_min = std::min(stats_.fz_min, s.reading.f_T_S.z());
@@ -80,7 +83,7 @@ void Watcher::on_slave_state() {
 }
 
 void Watcher::on_master_state() {
-  drain(mutex_, ready_, *master_state_reader_, [this](const MasterStateMessage& m) {
+  drain(mutex_, ready_, master_state_reader_, [this](const MasterStateMessage& m) {
     stats_.max_hand_force = std::max(stats_.max_hand_force, m.f_DM.norm());
     ++stats_.master_states;
     stats_.last_master = m;
@@ -88,14 +91,14 @@ void Watcher::on_master_state() {
 }
 
 void Watcher::on_position() {
-  drain(mutex_, ready_, *position_reader_, [this](const PointStampedMessage& p) {
+  drain(mutex_, ready_, position_reader_, [this](const PointStampedMessage& p) {
     ++stats_.tip_positions;
     stats_.last_position = p;
   });
 }
 
 void Watcher::on_wrench() {
-  drain(mutex_, ready_, *wrench_reader_, [this](const WrenchStampedMessage& w) {
+  drain(mutex_, ready_, wrench_reader_, [this](const WrenchStampedMessage& w) {
     ++stats_.tip_wrenches;
     stats_.last_wrench = w;
   });

@@ -11,9 +11,7 @@
 namespace telenano {
 namespace {
 
-std::filesystem::path tmp(const char* name) {
-  return std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + name);
-}
+std::filesystem::path tmp(const char* name) { return test::temp_path(name); }
 
 TEST(ConvertCli, NanoscopeToGwyAndGsf) {
   TELENANO_REQUIRE_SAMPLES(dir);

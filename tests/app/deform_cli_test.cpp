@@ -15,9 +15,7 @@ using telenano::test::run_cli;
 // A 1 um, 256 px surface that is flat to 1 pm, so the deformed minimum is -d0.
 const std::string kFlat = "synthetic:rough,rms=1e-12,xreal=1e-6,yreal=1e-6";
 
-std::filesystem::path temp_file(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("telenano-deform-" + std::to_string(::getpid()) + "-" + name);
-}
+std::filesystem::path temp_file(const std::string& name) { return telenano::test::temp_path("deform-" + name); }
 
 TEST(DeformCli, WritesADentThatGwyddionFormatsRead) {
   for (const std::string ext : {".gsf", ".gwy"}) {

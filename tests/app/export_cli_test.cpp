@@ -35,7 +35,7 @@ void put(std::vector<unsigned char>& b, std::size_t at, T v) {
 // Header (256 bytes) + one block of `n` 192-byte samples whose t = i ms,
 // tick = i, p_DM = (i mm, 0, 0), contact = i odd.
 std::filesystem::path write_documented_session(std::size_t n, bool torn) {
-  const auto path = std::filesystem::temp_directory_path() / ("cli-" + std::to_string(::getpid()) + ".tnsess");
+  const auto path = telenano::test::temp_path("cli.tnsess");
   std::vector<unsigned char> h(256, 0);
   const char magic[8] = {'T', 'N', 'S', 'E', 'S', 'S', '\0', '\1'};
   std::memcpy(h.data(), magic, 8);

@@ -12,6 +12,7 @@
 #include "telenano/core/error.hpp"
 #include "telenano/viewer/headless_context.hpp"
 #include "telenano/viewer/image.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::experiment {
 namespace {
@@ -51,7 +52,7 @@ TEST(DeformSequence, FourFramesDifferAsFig10Describes) {
   c.render.width = 480;
   c.render.height = 360;
   c.stack.profile.approach_time = 1.0;
-  const auto dir = std::filesystem::temp_directory_path() / ("telenano-ds-" + std::to_string(::getpid()));
+  const auto dir = test::temp_path("ds");
   const DeformSequenceResult r = run_deform_sequence(c, {}, dir);
   const auto& f = r.frames;
   // far: no force, no contact; close: attraction; contact: repulsion and a

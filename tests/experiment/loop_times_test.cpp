@@ -8,6 +8,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include "temp_path.hpp"
 
 namespace telenano::experiment {
 
@@ -23,7 +24,7 @@ TEST(LoopTimes, TableHasEveryRowWithThePapersFigures) {
     timer_called = true;
     return std::vector<double>(frames, 0.02);
   };
-  const auto dir = std::filesystem::temp_directory_path() / ("telenano-lt-" + std::to_string(::getpid()));
+  const auto dir = test::temp_path("lt");
   const LoopTimesResult r = run_loop_times(c, p, dir);
   EXPECT_TRUE(timer_called);
   ASSERT_EQ(r.rows.size(), 4u);

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include "temp_path.hpp"
 
 namespace telenano::experiment {
 namespace {
@@ -26,7 +27,7 @@ ExperimentConfig reduced() {
 }
 
 std::filesystem::path out_dir(const char* name) {
-  return std::filesystem::temp_directory_path() / ("telenano-exp-" + std::to_string(::getpid()) + "-" + name);
+  return test::temp_path(std::string("exp-") + name);
 }
 
 bool is_png(const std::filesystem::path& p) {

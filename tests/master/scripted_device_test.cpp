@@ -8,6 +8,7 @@
 
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::master {
 namespace {
@@ -39,7 +40,7 @@ TEST(Trajectory, BuiltInProfiles) {
 }
 
 TEST(Trajectory, ReadsCsvAndNamesTheBadLine) {
-  const auto path = std::filesystem::temp_directory_path() / ("traj-" + std::to_string(::getpid()) + ".csv");
+  const auto path = test::temp_path("traj.csv");
   {
     std::ofstream f(path);
     f << "# approach\nt,x,y,z,buttons\n0,0,0,0,1\n1,0,-0.005,0,1\n2,0,0,0,3\n";

@@ -98,9 +98,11 @@ TEST(Watcher, TwoViewersWatchATouchWithoutDisturbingIt) {
   // The session is the one of a single process...
   const test::Touch net = test::touch_of(rec);
   EXPECT_EQ(net.ticks, 4501u);
-  if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
-  EXPECT_NEAR(st.fz_min, reference.pull_off, 3e-9);
-  EXPECT_NEAR(net.pull_off, reference.pull_off, test::kMissedStatesForce);
+  const bool forces = !telenano::test::kSanitized;  // see sanitized.hpp
+  if (forces) {
+    EXPECT_NEAR(st.fz_min, reference.pull_off, 3e-9);
+    EXPECT_NEAR(net.pull_off, reference.pull_off, test::kMissedStatesForce);
+  }
   EXPECT_EQ(master.remote().last_state().commands_rejected, 0u);  // viewers write nothing
   // ...and both viewers followed it to its end: every topic, the stations'
   // configurations, the station's last state. How many of the best-effort
@@ -123,10 +125,13 @@ TEST(Watcher, TwoViewersWatchATouchWithoutDisturbingIt) {
     EXPECT_STREQ(v.surface, test::kTouchSurface);
     EXPECT_STREQ(v.device, "scripted");
     EXPECT_GE(v.fz_min, st.fz_min);
-    EXPECT_NEAR(v.fz_min, st.fz_min, test::kMissedStatesForce);
+    if (forces) {
+      EXPECT_NEAR(v.fz_min, st.fz_min, test::kMissedStatesForce);
+    }
   }
   shared->~Shared();
   munmap(mem, sizeof(Shared));
+  if (!forces) GTEST_SKIP() << telenano::test::kSanitizedSkip;
 }
 
 }  // namespace

@@ -5,12 +5,13 @@
 #include <gtest/gtest.h>
 
 #include "telenano/core/error.hpp"
+#include "temp_path.hpp"
 
 namespace telenano::surface {
 namespace {
 
 TEST(FileBytes, WriteThenMapGivesTheSameBytes) {
-  const auto path = std::filesystem::temp_directory_path() / "telenano_file_bytes_test.bin";
+  const auto path = test::temp_path("file_bytes_test.bin");
   const std::vector<std::byte> data{std::byte{1}, std::byte{0}, std::byte{255}};
   write_file_bytes(path, data);
   {
