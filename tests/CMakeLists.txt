@@ -9,9 +9,22 @@ target_link_libraries(telenano_test_support PUBLIC GTest::gtest telenano::core
                       PRIVATE telenano_options)
 
 telenano_add_test_suite(NAME core DEPS telenano::core)
-foreach(_m physics surface deformation master control slave runtime viewer experiment)
+foreach(_m physics surface deformation master control slave runtime viewer experiment gui)
   if(TARGET telenano_${_m})
     telenano_add_test_suite(NAME ${_m} DEPS telenano::${_m})
+  endif()
+endforeach()
+
+# The viewer's and the GUI's tests reach their module's private headers and
+# drive Dear ImGui themselves (a headless frame, a panel's widget).
+if(TARGET telenano_viewer_tests OR TARGET telenano_gui_tests)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+endif()
+foreach(_m viewer gui)
+  if(TARGET telenano_${_m}_tests)
+    target_include_directories(telenano_${_m}_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/${_m})
+    target_link_libraries(telenano_${_m}_tests PRIVATE PkgConfig::IMGUI)
   endif()
 endforeach()
 if(TARGET telenano_net)

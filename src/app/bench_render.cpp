@@ -1,5 +1,5 @@
 // `telenano bench render [--json]`: frames per second of the 3-D view while
-// the surface deforms under the tip (viewer/frame_bench.hpp: a deformer
+// the surface deforms under the tip (viewer/render_bench.hpp: a deformer
 // update and its patch upload every frame, the ball, cone, lines and overlay
 // text drawn), headless on the machine's OpenGL (llvmpipe here), on 200^2,
 // 1024^2 and 4096^2 scans with the LOD grid, and on the 1024^2 scan with the
@@ -7,17 +7,16 @@
 // time of one patch upload (two dirty rectangles, every mip level, finished)
 // on the 4096^2 scan. Goals: >= 60 FPS at 200^2, >= 30 FPS at 1024^2 and
 // 4096^2, upload <= 0.5 ms.
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
 
-#include "bench_util.hpp"
 #include "command.hpp"
 #include "parse_values.hpp"
-#include "telenano/viewer/frame_bench.hpp"
 #include "telenano/viewer/headless_context.hpp"
+#include "telenano/viewer/lod.hpp"
+#include "telenano/viewer/render_bench.hpp"
 
 namespace telenano::app {
 namespace {
@@ -28,22 +27,6 @@ struct BenchOptions {
   int frames = 60;
 };
 
-struct Figures {
-  double fps = 0.0;        // 1 / median frame time [1/s]
-  double upload_ms = 0.0;  // median patch upload [ms]
-};
-
-Figures measure(std::size_t n, viewer::SurfaceMesh mesh, int width, int height, int frames) {
-  viewer::FrameBenchParams p;
-  p.scan_pixels = n;
-  p.mesh = mesh;
-  p.width = width;
-  p.height = height;
-  p.frames = static_cast<std::size_t>(frames);
-  const viewer::FrameTimes t = viewer::time_deforming_frames(p);
-  return {1.0 / percentile(t.frame, 0.5), 1e3 * percentile(t.upload, 0.5)};
-}
-
 void run_bench_render(const BenchOptions& o) {
   const auto [w, h] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1024x768");
   if (!(w >= 16 && h >= 16 && w <= 8192 && h <= 8192 && w == static_cast<int>(w) && h == static_cast<int>(h)))
@@ -51,17 +34,13 @@ void run_bench_render(const BenchOptions& o) {
   if (o.frames < 1 || o.frames > 100000) throw InvalidParameter("--frames", o.frames, "must be in [1, 100000]");
   viewer::HeadlessContext context;
   const int width = static_cast<int>(w), height = static_cast<int>(h);
-  const Figures r200 = measure(200, viewer::SurfaceMesh::lod_grid, width, height, o.frames);
-  const Figures r1024 = measure(1024, viewer::SurfaceMesh::lod_grid, width, height, o.frames);
-  const Figures r4096 = measure(4096, viewer::SurfaceMesh::lod_grid, width, height, o.frames);
-  // The baseline runs at a few FPS: fewer frames give the same median.
-  const Figures full = measure(1024, viewer::SurfaceMesh::full_mesh, width, height, std::max(3, o.frames / 6));
+  const viewer::RenderBenchFigures f = viewer::bench_render(width, height, o.frames);
   if (o.json) {
-    print_json({{"fps_200", r200.fps},
-                {"fps_1024", r1024.fps},
-                {"fps_4096", r4096.fps},
-                {"fps_1024_full_mesh", full.fps},
-                {"patch_upload_ms", r4096.upload_ms}});
+    print_json({{"fps_200", f.fps_200},
+                {"fps_1024", f.fps_1024},
+                {"fps_4096", f.fps_4096},
+                {"fps_1024_full_mesh", f.fps_1024_full_mesh},
+                {"patch_upload_ms", f.patch_upload_ms}});
     return;
   }
   std::cout << fmt::format(
@@ -72,8 +51,8 @@ void run_bench_render(const BenchOptions& o) {
       "  4096 x 4096   LOD grid   {:7.1f} FPS\n"
       "  1024 x 1024   full mesh  {:7.1f} FPS (baseline; the grid is {:.1f}x faster)\n"
       "patch upload (4096 x 4096, every mip level): {:.3f} ms\n",
-      width, height, viewer::kDefaultMaxCells, context.renderer(), r200.fps, r1024.fps, r4096.fps, full.fps,
-      r1024.fps / full.fps, r4096.upload_ms);
+      width, height, viewer::kDefaultMaxCells, context.renderer(), f.fps_200, f.fps_1024, f.fps_4096,
+      f.fps_1024_full_mesh, f.fps_1024 / f.fps_1024_full_mesh, f.patch_upload_ms);
 }
 
 const RegisterBench kBenchRender("render", [](CLI::App& parent) {

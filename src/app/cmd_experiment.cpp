@@ -19,8 +19,8 @@
 #include "telenano/experiment/loop_times.hpp"
 #include "telenano/experiment/touch.hpp"
 #if defined(TELENANO_HAVE_VIEWER)
-#include "telenano/viewer/frame_bench.hpp"
 #include "telenano/viewer/headless_context.hpp"
+#include "telenano/viewer/render_bench.hpp"
 #endif
 
 namespace telenano::app {
@@ -59,12 +59,7 @@ experiment::FrameTimer graphics_frame_timer(const experiment::ExperimentConfig& 
     std::cerr << "telenano: warning: no graphics row: " << e.what() << '\n';
     return {};
   }
-  return [context](std::size_t frames) {
-    viewer::FrameBenchParams p;
-    p.scan_pixels = 200;
-    p.frames = frames;
-    return viewer::time_deforming_frames(p).frame;
-  };
+  return [context](std::size_t frames) { return viewer::time_graphics_frames(frames); };
 #else
   return {};
 #endif

@@ -5,7 +5,7 @@
 // the panels (surface, probe and materials, scaling and gains, device,
 // recording, experiments, live plots, loop times). The mouse drives the
 // virtual device. The Experiments panel runs the experiment module's runners,
-// handed to the viewer here (the viewer does not depend on that module).
+// handed to the GUI here (the GUI does not call that module).
 // Needs a display (or xvfb-run).
 #include <memory>
 #include <string>
@@ -13,8 +13,8 @@
 #include "command.hpp"
 #include "parse_values.hpp"
 #include "stack_options.hpp"
-#include "telenano/experiment/gui_runners.hpp"
-#include "telenano/viewer/gui_window.hpp"
+#include "telenano/experiment/runners.hpp"
+#include "telenano/gui/gui_window.hpp"
 #include "telenano/viewer/palette.hpp"
 
 namespace telenano::app {
@@ -34,13 +34,13 @@ struct GuiCommandOptions {
 };
 
 void run_gui(const GuiCommandOptions& o) {
-  viewer::GuiSettings s = viewer::default_gui_settings();
+  gui::GuiSettings s = gui::default_gui_settings();
   s.stack = to_stack_config(o.stack);
   s.levelling = viewer::levelling_by_name(o.level);
   if (o.view != "3d" && o.view != "2d") throw InvalidParameter("--view", o.view, "must be 3d or 2d");
   viewer::palette_by_name(o.palette);  // checked before the window opens
   if (!(o.seconds >= 0.0 && o.seconds <= 86400.0)) throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s");
-  viewer::GuiWindowOptions w;
+  gui::GuiWindowOptions w;
   const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
   w.width = static_cast<int>(width);
   w.height = static_cast<int>(height);
@@ -48,20 +48,20 @@ void run_gui(const GuiCommandOptions& o) {
   w.screenshot = o.screenshot;
   w.view_2d = o.view == "2d";
   w.palette = o.palette;
-  w.experiments = experiment::gui_experiments();
+  w.experiments = experiment::runners();
   if (!o.experiment.empty()) {
     std::string names;
     bool known = false;
-    for (const viewer::GuiExperiment& e : w.experiments) {
+    for (const experiment::Runner& e : w.experiments) {
       names += (names.empty() ? "" : ", ") + e.name;
       known = known || e.name == o.experiment;
     }
     if (!known) throw InvalidParameter("--experiment", o.experiment, "must be one of " + names);
     w.experiment = o.experiment;
     w.experiment_config = o.experiment_config;
-    w.experiment_out = o.experiment_out.empty() ? viewer::default_experiment_out(o.experiment) : o.experiment_out;
+    w.experiment_out = o.experiment_out.empty() ? gui::default_experiment_out(o.experiment) : o.experiment_out;
   }
-  viewer::run_gui_window(s, w);
+  gui::run_gui_window(s, w);
 }
 
 const RegisterCommand kGui("gui", [](CLI::App& parent) {

@@ -22,10 +22,10 @@
 #include "parse_values.hpp"
 #include "stack_options.hpp"
 #include "stop_signal.hpp"
+#include "telenano/gui/gui_window.hpp"
 #include "telenano/net/master_station.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
-#include "telenano/viewer/gui_window.hpp"
 #include "telenano/viewer/palette.hpp"
 
 namespace telenano::app {
@@ -76,12 +76,12 @@ class LinkLog {
 // The GUI over the running station until its window closes, the session
 // ends, or a signal comes. The station's publisher is off (the GUI reads the
 // session's snapshots).
-viewer::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& station, const std::string& where) {
+gui::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& station, const std::string& where) {
   MasterGuiSession view(station, o.view_surface, where);
-  viewer::GuiSettings gs = viewer::default_gui_settings();
+  gui::GuiSettings gs = gui::default_gui_settings();
   gs.stack = station.params().stack;
   gs.stack.surface = station.station().surface;
-  viewer::GuiWindowOptions w;
+  gui::GuiWindowOptions w;
   const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
   w.width = static_cast<int>(width);
   w.height = static_cast<int>(height);
@@ -95,7 +95,7 @@ viewer::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& 
     log.poll();
     return stop_signalled() || (view.started() && !s.running());
   };
-  return viewer::run_gui_window(gs, w);
+  return gui::run_gui_window(gs, w);
 }
 
 void run_master(const MasterOptions& o) {
@@ -141,7 +141,7 @@ void run_master(const MasterOptions& o) {
     recorder->start();
     s.attach_recorder(*recorder);
   }
-  viewer::GuiWindowSummary window;
+  gui::GuiWindowSummary window;
   bool window_closed = false;  // by its user, the session still running
   if (o.gui) {
     window = run_window(o, station, where);

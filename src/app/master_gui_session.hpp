@@ -1,6 +1,6 @@
 // `telenano master --gui`: the master station (its session, its device, its
 // link to the slave station over DDS) seen by the GUI as an external
-// viewer::GuiSession. The view needs the scan the station touches: it is read
+// gui::GuiSession. The view needs the scan the station touches: it is read
 // here from the station's own spec (a synthetic:NAME spec, or a file at the
 // same path), or from a local copy given instead, and must have the station's
 // size in pixels and metres.
@@ -9,11 +9,11 @@
 #include <string>
 
 #include "telenano/net/master_station.hpp"
-#include "telenano/viewer/gui_session.hpp"
+#include "telenano/gui/gui_session.hpp"
 
 namespace telenano::app {
 
-class MasterGuiSession final : public viewer::GuiSession {
+class MasterGuiSession final : public gui::GuiSession {
  public:
   // `local_scan`: the file to show instead of the station's spec ("" : the
   // spec itself). `where` names the domain and namespace for the panels.

@@ -1,4 +1,4 @@
-#include "telenano/viewer/frame_bench.hpp"
+#include "frame_bench.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -1,5 +1,6 @@
 #include "gl.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <fmt/format.h>
@@ -67,6 +68,21 @@ GLuint make_program(std::string_view name, const char* vertex, const char* fragm
     throw Error(fmt::format("OpenGL: program '{}' does not link: {}", name, log));
   }
   return p;
+}
+
+RgbaImage read_rgba(int width, int height) {
+  RgbaImage img;
+  img.width = width;
+  img.height = height;
+  img.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+  const std::size_t stride = static_cast<std::size_t>(width) * 4;
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * stride),
+                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height - 1 - y) * stride));
+  return img;
 }
 
 void delete_buffer(GLuint id) { glDeleteBuffers(1, &id); }

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <utility>
 
+#include "telenano/viewer/image.hpp"
+
 namespace telenano::viewer::gl {
 
 // Throws Error("OpenGL: <where>: <error name>") when glGetError reports one.
@@ -20,6 +22,10 @@ void check(std::string_view where);
 // Compiles and links a program from GLSL sources; throws Error naming
 // `name` with the driver's log when either stage fails.
 GLuint make_program(std::string_view name, const char* vertex, const char* fragment);
+
+// The bound read framebuffer's pixels in [0, width) x [0, height) as RGBA8,
+// rows turned top-first (GL's are bottom-first).
+RgbaImage read_rgba(int width, int height);
 
 // One GL object name owned by a C++ object: deleted with the object, moved,
 // never copied. Delete is a function taking the name.

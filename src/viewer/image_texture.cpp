@@ -1,6 +1,17 @@
-#include "image_texture.hpp"
+#include "telenano/viewer/image_texture.hpp"
+
+#include "gl.hpp"
 
 namespace telenano::viewer {
+
+struct ImageTexture::Gl {
+  gl::Texture texture;
+};
+
+ImageTexture::ImageTexture() : gl_(std::make_unique<Gl>()) {}
+ImageTexture::~ImageTexture() = default;
+
+unsigned int ImageTexture::id() const noexcept { return gl_->texture.get(); }
 
 void ImageTexture::upload(const RgbaImage& image) {
   gl::Texture t = gl::make_texture();
@@ -18,7 +29,7 @@ void ImageTexture::upload(const RgbaImage& image) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glBindTexture(GL_TEXTURE_2D, 0);
   gl::check("figure texture upload");
-  texture_ = std::move(t);
+  gl_->texture = std::move(t);
   width_ = image.width;
   height_ = image.height;
 }

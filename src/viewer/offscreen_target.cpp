@@ -84,19 +84,8 @@ RgbaImage OffscreenTarget::read() {
     source = gl_->resolve.get();
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, source);
-  RgbaImage img;
-  img.width = width_;
-  img.height = height_;
-  img.pixels.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
+  RgbaImage img = gl::read_rgba(width_, height_);
   gl::check("glReadPixels");
-  // GL rows are bottom-first; images are top-first.
-  const std::size_t stride = static_cast<std::size_t>(width_) * 4;
-  for (int y = 0; y < height_ / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height_ - 1 - y) * stride));
   bind();
   return img;
 }

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "telenano/viewer/gui_experiment.hpp"
-#include "telenano/viewer/gui_session.hpp"
-#include "telenano/viewer/gui_settings.hpp"
+#include "telenano/gui/gui_experiment.hpp"
+#include "telenano/gui/gui_session.hpp"
+#include "telenano/gui/gui_settings.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 struct GuiWindowOptions {
   int width = 1400, height = 900;  // initial window size [px]
@@ -22,7 +22,7 @@ struct GuiWindowOptions {
   std::string screenshot;          // before closing, write the last frame to this PNG ("" : none)
   bool view_2d = false;            // start in the 2-D view
   std::string palette = "gold";    // palette at the start (palette.hpp names)
-  std::vector<GuiExperiment> experiments;  // the Experiments panel's choice (GuiOptions::experiments)
+  std::vector<experiment::Runner> experiments;  // the Experiments panel's choice (GuiOptions::experiments)
   std::string experiment;          // run this one at the start ("" : none)
   std::string experiment_config;   // its TOML file ("" : the paper's values)
   std::string experiment_out;      // its output folder
@@ -44,4 +44,4 @@ struct GuiWindowSummary {
 // display, no GL 3.3), naming the reason.
 GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOptions& options = {});
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

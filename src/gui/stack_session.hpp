@@ -1,14 +1,15 @@
 // The GUI's own session: a runtime::TeleopStack (device, controller and the
-// simulated AFM in this process) seen as a GuiSession.
+// simulated AFM in this process) seen as a GuiSession. Private to the gui
+// module (its tests include it).
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include "telenano/gui/gui_session.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
-#include "telenano/viewer/gui_session.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 class StackSession final : public GuiSession {
  public:
@@ -30,4 +31,4 @@ class StackSession final : public GuiSession {
   std::unique_ptr<runtime::TeleopStack> stack_;
 };
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -10,11 +10,11 @@
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/viewer/surface_source.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 struct GuiSettings {
   runtime::StackConfig stack;              // surface spec, device, scaling, session rate, AFM
-  Levelling levelling = Levelling::none;   // applied to the scan before the slave touches it
+  viewer::Levelling levelling = viewer::Levelling::none;  // applied to the scan before the slave touches it
   std::string tip_material = "Si";         // physics materials table: elastic constants of the tip
   std::string sample_material = "Si";      // ... and of the sample
   double servo_bandwidth_ratio = 2.0;      // stage servo closed loop / axis resonance [-], > 0
@@ -36,4 +36,4 @@ GuiSettings default_gui_settings();
 // "servo_bandwidth_ratio" or "servo_zeta".
 runtime::StackConfig stack_config(const GuiSettings& settings, const std::string& surface_file = {});
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

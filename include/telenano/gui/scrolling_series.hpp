@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 class ScrollingSeries {
  public:
@@ -41,4 +41,4 @@ class ScrollingSeries {
   std::size_t size_ = 0;
 };
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -1,34 +1,170 @@
-// The paper's experiments run from the GUI's Experiments panel (a GuiApp in a
-// headless ImGui frame on EGL, its own session running) against the same
-// experiments run headless: the same numbers, the same files, the figure in
-// a texture, and the replay of the recorded session through the GUI's stack.
-#include "telenano/experiment/gui_runners.hpp"
-
+// The GUI's Experiments panel inside a headless ImGui frame on EGL, the
+// session's haptic thread running beside the run: with stand-in experiments,
+// then with the experiment module's runners against the same experiments run
+// headless (the same numbers, the same files, the figure in a texture, and
+// the replay of the recorded session through the GUI's stack).
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/glcorearb.h>
 #include <gtest/gtest.h>
 
 #include "../viewer/gl_context.hpp"
-#include "../viewer/gui_harness.hpp"
+#include "gui_harness.hpp"
 #include "run_cli.hpp"
+#include "telenano/core/error.hpp"
 #include "telenano/experiment/deform_sequence.hpp"
+#include "telenano/experiment/runners.hpp"
 #include "telenano/experiment/touch.hpp"
+#include "telenano/gui/gui_app.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
-#include "telenano/viewer/gui_app.hpp"
 
-namespace telenano::experiment {
+namespace telenano::gui {
 namespace {
 
+using test::eventually;
+using test::GuiHarness;
+
+// A magenta figure of 400 x 300 px: nothing else in the GUI has that colour.
+experiment::RunOutcome write_figure(const std::filesystem::path& out) {
+  std::filesystem::create_directories(out);
+  viewer::RgbaImage img;
+  img.width = 400;
+  img.height = 300;
+  img.pixels.resize(400 * 300 * 4);
+  for (std::size_t i = 0; i < img.pixels.size(); i += 4) {
+    img.pixels[i] = 255;
+    img.pixels[i + 1] = 0;
+    img.pixels[i + 2] = 255;
+    img.pixels[i + 3] = 255;
+  }
+  experiment::RunOutcome o;
+  o.figure = out / "force.png";
+  viewer::write_png(o.figure, img);
+  o.files = {o.figure};
+  o.summary = {{"pull-off", -80.7e-9, "N"}};
+  return o;
+}
+
+GuiOptions stand_ins() {
+  GuiOptions o;
+  o.experiments = {
+      {"figure", "writes a figure",
+       [](const std::filesystem::path&, const std::filesystem::path& out, const std::function<void(double)>& progress,
+          const std::atomic<bool>&) {
+         progress(0.5);
+         return write_figure(out);
+       }},
+      {"broken", "its config cannot be read",
+       [](const std::filesystem::path& config, const std::filesystem::path&, const std::function<void(double)>&,
+          const std::atomic<bool>&) -> experiment::RunOutcome { throw FileError(config.string(), "cannot be opened"); }},
+      {"endless", "runs until cancelled",
+       [](const std::filesystem::path&, const std::filesystem::path&, const std::function<void(double)>& progress,
+          const std::atomic<bool>& cancel) {
+         for (int i = 0; i < 60000 && !cancel.load(); ++i) {
+           progress(0.25);
+           std::this_thread::sleep_for(std::chrono::milliseconds(1));
+         }
+         progress(0.25);  // throws once cancelled
+         return experiment::RunOutcome{};
+       }}};
+  return o;
+}
+
+bool over(GuiApp& app) { return !app.experiment_runner().running(); }
+
+TEST(GuiExperimentPanel, ARunShowsItsSummaryAndItsFigure) {
+  TELENANO_REQUIRE_GL();
+  GuiHarness h;
+  GuiApp app(test::small_gui_settings(), stand_ins());
+  ASSERT_NE(app.stack(), nullptr) << app.error();
+  const auto out = ::telenano::test::temp_path("panel-figure");
+  ASSERT_TRUE(app.run_experiment("figure", "", out.string())) << app.error();
+  viewer::RgbaImage img;
+  ASSERT_TRUE(eventually([&] { return over(app); }, [&] { img = h.frame(app); }));
+  for (int i = 0; i < 3; ++i) img = h.frame(app);  // the column scrolls to the results, then draws them
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::finished);
+  EXPECT_TRUE(app.error().empty()) << app.error();
+  EXPECT_NE(app.experiment_status().find(out.string()), std::string::npos) << app.experiment_status();
+  // The PNG went into a GL texture of its size ...
+  EXPECT_EQ(app.figure_width(), 400);
+  EXPECT_EQ(app.figure_height(), 300);
+  ASSERT_NE(app.figure_texture(), 0u);
+  GLint w = 0, h_px = 0;
+  glBindTexture(GL_TEXTURE_2D, app.figure_texture());
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_WIDTH, &w);
+  glGetTexLevelParameteriv(GL_TEXTURE_2D, 0, GL_TEXTURE_HEIGHT, &h_px);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  EXPECT_EQ(w, 400);
+  EXPECT_EQ(h_px, 300);
+  // ... drawn in the panel column (left of the view) at about its width, aspect kept.
+  const ViewRect v = view_rect(test::kGuiWidth, test::kGuiHeight);
+  int magenta = 0;
+  for (int y = 0; y < test::kGuiHeight; ++y)
+    for (int x = 0; x < static_cast<int>(v.x); ++x) {
+      const viewer::Rgb8 c = img.at(x, y);
+      magenta += c.r > 240 && c.g < 15 && c.b > 240 ? 1 : 0;
+    }
+  EXPECT_GT(magenta, 300 * 220) << "the figure is not in the column";
+  EXPECT_LT(magenta, 380 * 290);
+  std::filesystem::remove_all(out);
+}
+
+TEST(GuiExperimentPanel, AFailedRunIsTheGuisErrorAndTheSessionKeepsRunning) {
+  TELENANO_REQUIRE_GL();
+  GuiHarness h;
+  GuiApp app(test::small_gui_settings(), stand_ins());
+  runtime::TeleopStack* running = app.stack();
+  ASSERT_NE(running, nullptr) << app.error();
+  ASSERT_TRUE(app.run_experiment("broken", "/nonexistent/paper.toml", "/tmp/unused"));
+  ASSERT_TRUE(eventually([&] { return over(app); }, [&] { h.frame(app); }));
+  h.frame(app);
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::failed);
+  EXPECT_NE(app.error().find("/nonexistent/paper.toml"), std::string::npos) << app.error();
+  EXPECT_EQ(app.stack(), running);
+  EXPECT_EQ(app.figure_texture(), 0u);
+  const std::uint64_t ticks = running->session().ticks();
+  EXPECT_TRUE(eventually([&] { return running->session().ticks() > ticks + 50; }, [&] { h.frame(app); }));
+  // Nothing to replay; an unknown name or an empty folder is refused before a thread starts.
+  EXPECT_FALSE(app.replay_experiment());
+  EXPECT_NE(app.error().find("replay"), std::string::npos) << app.error();
+  EXPECT_FALSE(app.run_experiment("touch-q", "", "/tmp/unused"));
+  EXPECT_NE(app.error().find("touch-q"), std::string::npos) << app.error();
+  EXPECT_NE(app.error().find("figure, broken, endless"), std::string::npos) << app.error();
+  EXPECT_FALSE(app.run_experiment("figure", "", ""));
+  EXPECT_EQ(app.stack(), running);
+}
+
+TEST(GuiExperimentPanel, CancelEndsTheRunAndSaysSo) {
+  TELENANO_REQUIRE_GL();
+  GuiHarness h;
+  GuiApp app(test::small_gui_settings(), stand_ins());
+  const auto out = ::telenano::test::temp_path("panel-endless");
+  ASSERT_TRUE(app.run_experiment("endless", "", out.string()));
+  ASSERT_TRUE(eventually([&] { return app.experiment_runner().progress() > 0.2; }, [&] { h.frame(app); }));
+  h.frame(app);  // the progress bar and Cancel are drawn
+  EXPECT_TRUE(app.experiment_runner().running());
+  EXPECT_FALSE(app.run_experiment("figure", "", out.string())) << "one run at a time";
+  EXPECT_NE(app.error().find("endless is still running"), std::string::npos) << app.error();
+  app.cancel_experiment();
+  ASSERT_TRUE(eventually([&] { return over(app); }, [&] { h.frame(app); }));
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::cancelled);
+  EXPECT_NE(app.experiment_status().find("endless cancelled at 25 %"), std::string::npos) << app.experiment_status();
+  EXPECT_FALSE(app.experiment_runner().outcome().has_value());
+}
+
+// The experiment module's runners, from the panel.
+
 namespace fs = std::filesystem;
-using viewer::GuiApp;
-using viewer::GuiExperimentRunner;
-using viewer::test::eventually;
-using viewer::test::GuiHarness;
 
 // touch-z reduced as in touch_test.cpp: a 128 px Fig. 5 surface and a 1 s
 // approach, 0.2 s hold, 1 s retract (the same 30 nm of tip travel). The
@@ -43,9 +179,9 @@ fs::path reduced_config() {
   return p;
 }
 
-viewer::GuiOptions with_experiments() {
-  viewer::GuiOptions o;
-  o.experiments = gui_experiments();
+GuiOptions with_experiments() {
+  GuiOptions o;
+  o.experiments = experiment::runners();
   return o;
 }
 
@@ -56,13 +192,13 @@ constexpr std::chrono::seconds kRunGuard{240};
 // The GUI with the experiment module's runners, drawn frame by frame.
 struct Gui {
   GuiHarness h;
-  GuiApp app{viewer::test::small_gui_settings(), with_experiments()};
+  GuiApp app{test::small_gui_settings(), with_experiments()};
 
   // Frames until the run started last is over; its state then.
   GuiExperimentRunner::State finish() {
-    const bool over = eventually([&] { return !app.experiment_runner().running(); }, [&] { h.frame(app); }, kRunGuard);
+    const bool ended = eventually([&] { return !app.experiment_runner().running(); }, [&] { h.frame(app); }, kRunGuard);
     h.frame(app);
-    return over ? app.experiment_runner().state() : GuiExperimentRunner::State::running;
+    return ended ? app.experiment_runner().state() : GuiExperimentRunner::State::running;
   }
   GuiExperimentRunner::State run(const std::string& name, const fs::path& config, const fs::path& out) {
     if (!app.run_experiment(name, config.string(), out.string())) return GuiExperimentRunner::State::idle;
@@ -70,19 +206,10 @@ struct Gui {
   }
 };
 
-const viewer::GuiQuantity& quantity(const viewer::GuiExperimentOutcome& o, const std::string& name) {
-  for (const viewer::GuiQuantity& q : o.summary)
+const experiment::Quantity& quantity(const experiment::RunOutcome& o, const std::string& name) {
+  for (const experiment::Quantity& q : o.summary)
     if (q.name == name) return q;
   throw Error("no summary value " + name);
-}
-
-TEST(GuiRunners, OffersTheTouchesAndTheDeformSequence) {
-  const std::vector<viewer::GuiExperiment> list = gui_experiments();
-  ASSERT_EQ(list.size(), 3u);
-  EXPECT_EQ(list[0].name, "touch-z");
-  EXPECT_EQ(list[1].name, "touch-xy");
-  EXPECT_EQ(list[2].name, "deform-sequence");
-  for (const auto& e : list) EXPECT_TRUE(static_cast<bool>(e.run)) << e.name;
 }
 
 TEST(GuiRunners, TouchZFromThePanelEqualsTheHeadlessRunAndReplaysInTheView) {
@@ -104,15 +231,15 @@ TEST(GuiRunners, TouchZFromThePanelEqualsTheHeadlessRunAndReplaysInTheView) {
       << "and ticks on";
 
   // The numbers shown are the headless run's: the run is deterministic.
-  const TouchZResult headless = run_touch_z(load_config(config), {});
-  const viewer::GuiExperimentOutcome& o = *app.experiment_runner().outcome();
-  const viewer::GuiQuantity& pull_off = quantity(o, "pull-off");
+  const experiment::TouchZResult headless = experiment::run_touch_z(experiment::load_config(config), {});
+  const experiment::RunOutcome& o = *app.experiment_runner().outcome();
+  const experiment::Quantity& pull_off = quantity(o, "pull-off");
   EXPECT_EQ(pull_off.unit, "N");
   EXPECT_NEAR(pull_off.value, headless.pull_off_N, 1e-12 * std::abs(headless.pull_off_N));
   EXPECT_NEAR(pull_off.value, -80e-9, 0.15 * 80e-9);  // the silicon pair's pull-off
   char shown[32];
   std::snprintf(shown, sizeof shown, "%.1f nN", 1e9 * headless.pull_off_N);
-  EXPECT_EQ(viewer::format_quantity(pull_off), shown);
+  EXPECT_EQ(format_quantity(pull_off), shown);
   EXPECT_NEAR(quantity(o, "max repulsive").value, headless.max_repulsive_N, 1e-12 * headless.max_repulsive_N);
   EXPECT_EQ(quantity(o, "jump-off separation").value, headless.jump_off_separation_m);
   EXPECT_EQ(quantity(o, "ticks in contact").value, static_cast<double>(headless.contact_ticks));
@@ -145,7 +272,7 @@ TEST(GuiRunners, TouchZFromThePanelEqualsTheHeadlessRunAndReplaysInTheView) {
     const auto i = static_cast<std::ptrdiff_t>(std::llround(s.t * rate)) - 1;
     for (std::ptrdiff_t k = std::max<std::ptrdiff_t>(0, i - 1);
          k <= i + 1 && k < static_cast<std::ptrdiff_t>(headless.trace.size()); ++k) {
-      const TraceRow& row = headless.trace[static_cast<std::size_t>(k)];
+      const experiment::TraceRow& row = headless.trace[static_cast<std::size_t>(k)];
       if (row.t != s.t) continue;
       worst = std::max(worst, (s.sensed.f_T_S - row.f_T_S).norm() + (s.sensed.p_ST - row.p_ST).norm());
       ++compared;
@@ -180,8 +307,8 @@ TEST(GuiRunners, TouchXyFromThePanelEqualsTheHeadlessRunAndReplaysFromItsStart) 
   const fs::path out = ::telenano::test::temp_path("gui-touch-xy");
   Gui gui;
   ASSERT_EQ(gui.run("touch-xy", config, out), GuiExperimentRunner::State::finished) << gui.app.error();
-  const TouchXyResult headless = run_touch_xy(load_config(config), {});
-  const viewer::GuiExperimentOutcome& o = *gui.app.experiment_runner().outcome();
+  const experiment::TouchXyResult headless = experiment::run_touch_xy(experiment::load_config(config), {});
+  const experiment::RunOutcome& o = *gui.app.experiment_runner().outcome();
   EXPECT_EQ(quantity(o, "Fx min").value, headless.fx_min_N);
   EXPECT_EQ(quantity(o, "Fx max").value, headless.fx_max_N);
   EXPECT_EQ(quantity(o, "Fz max").value, headless.fz_max_N);
@@ -243,9 +370,10 @@ TEST(GuiRunners, DeformSequenceRendersBesideTheGuisFramesWithTheHeadlessNumbers)
   GuiApp& app = gui.app;
   // The run draws its stills' overlay with ImGui on its thread while the GUI draws its frames.
   ASSERT_EQ(gui.run("deform-sequence", "", out), GuiExperimentRunner::State::finished) << app.error();
-  const viewer::GuiExperimentOutcome& o = *app.experiment_runner().outcome();
-  const DeformSequenceResult headless = run_deform_sequence(paper_config(), {}, {}, false);
-  for (const SequenceFrame& f : headless.frames) {
+  const experiment::RunOutcome& o = *app.experiment_runner().outcome();
+  const experiment::DeformSequenceResult headless =
+      experiment::run_deform_sequence(experiment::paper_config(), {}, {}, false);
+  for (const experiment::SequenceFrame& f : headless.frames) {
     EXPECT_EQ(quantity(o, f.name + ": Fz").value, f.f_T_S.z()) << f.name;
     EXPECT_EQ(quantity(o, f.name + ": dent").value, f.dent) << f.name;
   }
@@ -260,4 +388,4 @@ TEST(GuiRunners, DeformSequenceRendersBesideTheGuisFramesWithTheHeadlessNumbers)
 }
 
 }  // namespace
-}  // namespace telenano::experiment
+}  // namespace telenano::gui

@@ -22,7 +22,7 @@
 #include "telenano/runtime/session.hpp"
 #include "telenano/surface/height_map.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 class GuiSession {
  public:
@@ -48,4 +48,4 @@ class GuiSession {
   virtual std::string link_status() const { return {}; }
 };
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -1,10 +1,11 @@
-// Timed frames of the 3-D view while the surface deforms under the tip: what
-// `telenano bench render` reports and what the loop-times experiment puts in
-// the paper's "3-D graphics" row (Table 1: 31.5 ms). Each frame moves the
-// dent (a SurfaceDeformer update), uploads its two dirty rectangles, draws
-// the surface, the ball, the cone and the lines and the overlay text, and
-// waits for the GPU to finish. Needs a current GL context (HeadlessContext);
-// setup-time code (allocates the scan, may throw).
+// Timed frames of the 3-D view while the surface deforms under the tip, the
+// timed code behind render_bench.hpp (`telenano bench render`, the
+// loop-times experiment's "3-D graphics" row). Each frame moves the dent (a
+// SurfaceDeformer update), uploads its two dirty rectangles, draws the
+// surface, the ball, the cone and the lines and the overlay text, and waits
+// for the GPU to finish. Needs a current GL context (HeadlessContext);
+// setup-time code (allocates the scan, may throw). Private to the viewer
+// (its tests include it).
 #pragma once
 
 #include <cstddef>

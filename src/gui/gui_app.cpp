@@ -1,4 +1,4 @@
-#include "telenano/viewer/gui_app.hpp"
+#include "telenano/gui/gui_app.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -10,13 +10,12 @@
 #include <fmt/format.h>
 #include <imgui.h>
 
-#include "image_texture.hpp"
+#include "stack_session.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/surface/write_gsf.hpp"
 #include "telenano/viewer/overlay.hpp"
-#include "telenano/viewer/stack_session.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 // Mouse and keys to the virtual device's cursor in D. At the default
@@ -52,7 +51,7 @@ GuiApp::GuiApp(const GuiSettings& settings, const GuiOptions& options)
     return;
   }
   try {
-    check_displayable(options_.external_session->scan(), "surface");
+    viewer::check_displayable(options_.external_session->scan(), "surface");
     GuiSession& ext = *options_.external_session;
     show(ext, std::make_unique<deformation::SurfaceDeformer>(ext.scan(), settings.stack.deformer));
   } catch (const Error& e) {
@@ -87,8 +86,8 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
 
 void GuiApp::build(const GuiSettings& s) {
   std::string file;
-  if (s.levelling != Levelling::none) {
-    const surface::HeightMap levelled = load_display_surface(s.stack.surface, s.stack.channel, s.levelling);
+  if (s.levelling != viewer::Levelling::none) {
+    const surface::HeightMap levelled = viewer::load_display_surface(s.stack.surface, s.stack.channel, s.levelling);
     file = levelled_file_name();
     surface::write_gsf_file(file, levelled);
   }
@@ -101,7 +100,7 @@ void GuiApp::build(const GuiSettings& s) {
 
   const runtime::StackConfig config = stack_config(s, file);
   auto stack = std::make_unique<StackSession>(std::make_unique<runtime::TeleopStack>(config));
-  check_displayable(stack->scan(), "surface");
+  viewer::check_displayable(stack->scan(), "surface");
   deformation::DeformerParams dp = config.deformer;
   if (config.plastic_marks) dp.recovery = deformation::Recovery::plastic;
   auto deformer = std::make_unique<deformation::SurfaceDeformer>(stack->scan(), dp);
@@ -205,7 +204,7 @@ void GuiApp::follow_session() {
 void GuiApp::handle_input(const GuiInput& in, double dt) {
   master::VirtualDevice* device = session_ != nullptr ? session_->virtual_device() : nullptr;
   const double step = in.shift ? kFine : 1.0;
-  const bool flat = scene_.view == ViewMode::image_2d;
+  const bool flat = scene_.view == viewer::ViewMode::image_2d;
   if (in.over_view) {
     if (in.left && device != nullptr) {
       // Screen right and up, turned by the camera's azimuth into S, then
@@ -251,8 +250,8 @@ void GuiApp::frame(const GuiInput& input, int width, int height, double fb_scale
   renderer_.render(scene_, static_cast<int>(std::lround(v.w * fb_scale)), static_cast<int>(std::lround(v.h * fb_scale)),
                    static_cast<int>(std::lround(v.x * fb_scale)),
                    static_cast<int>(std::lround((static_cast<float>(height_) - v.y - v.h) * fb_scale)));
-  draw_overlay(*ImGui::GetBackgroundDrawList(), renderer_, scene_, static_cast<int>(v.w), static_cast<int>(v.h), v.x, v.y);
+  viewer::draw_overlay(*ImGui::GetBackgroundDrawList(), renderer_, scene_, static_cast<int>(v.w), static_cast<int>(v.h), v.x, v.y);
   draw_panels(width_, height_);
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -1,10 +1,10 @@
-#include "telenano/viewer/gui_window.hpp"
+#include "telenano/gui/gui_window.hpp"
 
+#include <array>
 #include <chrono>
 #include <string>
 
-#include "gl.hpp"  // GL before GLFW: GLFW_INCLUDE_NONE leaves GL to us
-#define GLFW_INCLUDE_NONE
+#define GLFW_INCLUDE_NONE  // no GL header: the viewer makes the GL calls (window_frame.hpp)
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -12,12 +12,16 @@
 #include <imgui.h>
 
 #include "telenano/core/error.hpp"
-#include "telenano/viewer/gui_app.hpp"
+#include "telenano/gui/gui_app.hpp"
 #include "telenano/viewer/image.hpp"
 #include "telenano/viewer/overlay_context.hpp"
+#include "telenano/viewer/palette.hpp"
+#include "telenano/viewer/window_frame.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
+
+constexpr std::array<float, 3> kBackground{0.08f, 0.09f, 0.10f};  // behind the panels, RGB in [0, 1]
 
 std::string glfw_error;  // the last message GLFW reported (main thread only)
 
@@ -34,23 +38,6 @@ struct Glfw {
   }
   ~Glfw() { glfwTerminate(); }
 };
-
-// The window's pixels, top row first (the default framebuffer, after drawing).
-RgbaImage read_window(int width, int height) {
-  RgbaImage img;
-  img.width = width;
-  img.height = height;
-  img.pixels.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadBuffer(GL_BACK);
-  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
-  const std::size_t stride = static_cast<std::size_t>(width) * 4;
-  for (int y = 0; y < height / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height - 1 - y) * stride));
-  return img;
-}
 
 // The mouse and keys over the 3-D view, from ImGui's io (filled by its GLFW backend).
 GuiInput input_from(const ImGuiIO& io, int width, int height) {
@@ -117,8 +104,8 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
   GuiApp app(settings, app_options);
   // A run asked for at the start: its failure shows in the window like any other.
   if (!options.experiment.empty()) app.run_experiment(options.experiment, options.experiment_config, options.experiment_out);
-  app.scene().view = options.view_2d ? ViewMode::image_2d : ViewMode::surface_3d;
-  app.scene().palette = palette_by_name(options.palette);
+  app.scene().view = options.view_2d ? viewer::ViewMode::image_2d : viewer::ViewMode::surface_3d;
+  app.scene().palette = viewer::palette_by_name(options.palette);
   auto start = std::chrono::steady_clock::now();
   auto last = start;
   bool waiting = app.experiment_runner().running();  // --seconds counts from the end of the run
@@ -128,7 +115,7 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
     // ImGui's context is current process-wide: the events (GLFW's callbacks
     // feed ImGui's io) and the frame hold imgui_mutex(), so that an
     // experiment rendering stills on its thread waits for them.
-    std::unique_lock<std::mutex> imgui_lock(imgui_mutex());
+    std::unique_lock<std::mutex> imgui_lock(viewer::imgui_mutex());
     glfwPollEvents();
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::chrono::duration<double>(now - last).count();
@@ -139,24 +126,21 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.08f, 0.09f, 0.10f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    viewer::clear_window(fb_w, fb_h, kBackground);
     app.frame(input_from(io, w, h), w, h, w > 0 ? static_cast<double>(fb_w) / w : 1.0, dt);
     if (waiting && !app.experiment_runner().running()) {
       waiting = false;
       start = now;
     }
     ImGui::Render();
-    glViewport(0, 0, fb_w, fb_h);
+    viewer::window_viewport(fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     imgui_lock.unlock();
     ++summary.frames;
     const bool done = (!waiting && options.seconds > 0.0 &&
                        std::chrono::duration<double>(now - start).count() >= options.seconds) ||
                       (options.should_close && options.should_close());
-    if (done && !options.screenshot.empty()) write_png(options.screenshot, read_window(fb_w, fb_h));
+    if (done && !options.screenshot.empty()) viewer::write_png(options.screenshot, viewer::read_window(fb_w, fb_h));
     glfwSwapBuffers(window);
     if (done) glfwSetWindowShouldClose(window, GLFW_TRUE);
   }
@@ -165,4 +149,4 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
   return summary;
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

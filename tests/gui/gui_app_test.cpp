@@ -1,6 +1,6 @@
 // The GUI without a window: frames run inside a headless ImGui frame on EGL,
 // with the session's haptic thread running.
-#include "telenano/viewer/gui_app.hpp"
+#include "telenano/gui/gui_app.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -11,13 +11,13 @@
 
 #include <gtest/gtest.h>
 
-#include "gl_context.hpp"
+#include "../viewer/gl_context.hpp"
 #include "gui_harness.hpp"
 #include "run_cli.hpp"
+#include "stack_session.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
-#include "telenano/viewer/stack_session.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 constexpr int kW = test::kGuiWidth, kH = test::kGuiHeight;
@@ -140,7 +140,7 @@ TEST(GuiApp, PushingTheDeviceDownTouchesAndDentsTheDisplayedSurface) {
   h.frame(app, down);
   const surface::HeightMap& scan = app.stack()->scan();
   auto dented = [&] {
-    const HeightPyramid& p = app.renderer().pyramid();
+    const viewer::HeightPyramid& p = app.renderer().pyramid();
     for (std::size_t j = 0; j < scan.yres; ++j)
       for (std::size_t i = 0; i < scan.xres; ++i)
         if (std::abs(p.data(0)[j * scan.xres + i] - static_cast<float>(scan.at(scan.yres - 1 - j, i) - app.renderer().frame().z_ref)) > 1e-12f)
@@ -159,13 +159,13 @@ TEST(GuiApp, AFrameDrawsTheViewBesideThePanels) {
   GuiApp app(small_settings());
   ASSERT_NE(app.stack(), nullptr) << app.error();
   h.frame(app);
-  const RgbaImage img = h.frame(app);
+  const viewer::RgbaImage img = h.frame(app);
   const ViewRect v = view_rect(kW, kH);
   // The view holds the gold surface (red > green > blue) ...
   int gold = 0;
   for (int y = static_cast<int>(v.y); y < static_cast<int>(v.y + v.h); y += 2)
     for (int x = static_cast<int>(v.x); x < static_cast<int>(v.x + v.w); x += 2) {
-      const Rgb8 c = img.at(x, y);
+      const viewer::Rgb8 c = img.at(x, y);
       gold += c.r > c.g + 10 && c.g > c.b + 5 ? 1 : 0;
     }
   EXPECT_GT(gold, 500);
@@ -218,4 +218,4 @@ TEST(GuiAppExternal, DrivesAndShowsASessionItDoesNotOwnAndRefusesToRebuildIt) {
 }
 
 }  // namespace
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -7,12 +7,12 @@
 #include <functional>
 #include <thread>
 
-#include "telenano/viewer/gui_app.hpp"
+#include "telenano/gui/gui_app.hpp"
 #include "telenano/viewer/image.hpp"
 #include "telenano/viewer/offscreen_target.hpp"
 #include "telenano/viewer/overlay_context.hpp"
 
-namespace telenano::viewer::test {
+namespace telenano::gui::test {
 
 constexpr int kGuiWidth = 1280, kGuiHeight = 800;  // [px]
 
@@ -26,11 +26,13 @@ inline GuiSettings small_gui_settings() {
 }
 
 struct GuiHarness {
-  OffscreenTarget target{kGuiWidth, kGuiHeight, 0};
-  OverlayContext imgui;
-  RgbaImage frame(GuiApp& app, const GuiInput& in = {}) {
+  viewer::OffscreenTarget target{kGuiWidth, kGuiHeight, 0};
+  viewer::OverlayContext imgui;
+  // `in_frame`, when given, runs inside the ImGui frame before the GUI's.
+  viewer::RgbaImage frame(GuiApp& app, const GuiInput& in = {}, const std::function<void()>& in_frame = {}) {
     target.bind();
     imgui.begin(kGuiWidth, kGuiHeight);
+    if (in_frame) in_frame();
     app.frame(in, kGuiWidth, kGuiHeight, 1.0, 1.0 / 60.0);
     imgui.end();
     return target.read();
@@ -50,4 +52,4 @@ inline bool eventually(const std::function<bool()>& done, const std::function<vo
   return done();
 }
 
-}  // namespace telenano::viewer::test
+}  // namespace telenano::gui::test

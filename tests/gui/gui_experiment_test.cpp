@@ -1,7 +1,7 @@
 // The experiment runner's thread, cancel and errors, and the SI display of
-// summary values, with stand-in experiments (the real ones live in the
-// experiment module, which depends on the viewer: tests/experiment/gui_runners_test.cpp).
-#include "telenano/viewer/gui_experiment.hpp"
+// summary values, with stand-in experiments (the experiment module's own, run
+// from the panel: gui_experiment_panel_test.cpp).
+#include "telenano/gui/gui_experiment.hpp"
 
 #include <chrono>
 #include <thread>
@@ -11,16 +11,16 @@
 #include "gui_harness.hpp"
 #include "telenano/core/error.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 using test::eventually;
 
-GuiExperiment stand_in(GuiExperimentRun run) { return {"stand-in", "a test's experiment", std::move(run)}; }
+experiment::Runner stand_in(experiment::RunFunction run) { return {"stand-in", "a test's experiment", std::move(run)}; }
 
 // Reports progress every millisecond for up to 60 s, or until the progress
 // function throws (cancel).
-GuiExperimentOutcome endless(const std::function<void(double)>& progress) {
+experiment::RunOutcome endless(const std::function<void(double)>& progress) {
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   for (int i = 0; std::chrono::steady_clock::now() < until; ++i) {
     progress(1e-4 * (i % 10000));
@@ -51,7 +51,7 @@ TEST(GuiExperimentRunner, RunsOnItsThreadAndGivesTheOutcome) {
                                    const std::function<void(double)>& progress, const std::atomic<bool>&) {
                         ran_on = std::this_thread::get_id();
                         progress(0.5);
-                        GuiExperimentOutcome o;
+                        experiment::RunOutcome o;
                         o.summary = {{"config", 1.0, ""}, {"out", 2.0, ""}};
                         o.files = {config, out};
                         return o;
@@ -70,9 +70,9 @@ TEST(GuiExperimentRunner, RunsOnItsThreadAndGivesTheOutcome) {
 
 TEST(GuiExperimentRunner, CancelStopsTheRunAtItsNextProgressReport) {
   GuiExperimentRunner r;
-  const GuiExperiment e = stand_in([](const std::filesystem::path&, const std::filesystem::path&,
-                                      const std::function<void(double)>& progress,
-                                      const std::atomic<bool>&) { return endless(progress); });
+  const experiment::Runner e = stand_in([](const std::filesystem::path&, const std::filesystem::path&,
+                                          const std::function<void(double)>& progress,
+                                          const std::atomic<bool>&) { return endless(progress); });
   ASSERT_TRUE(r.start(e, "", "/tmp/out"));
   EXPECT_FALSE(r.start(e, "", "/tmp/out")) << "one run at a time";
   EXPECT_TRUE(r.running());
@@ -88,7 +88,7 @@ TEST(GuiExperimentRunner, CancelStopsTheRunAtItsNextProgressReport) {
 TEST(GuiExperimentRunner, AnErrorNamesTheExperimentAndTheCause) {
   GuiExperimentRunner r;
   ASSERT_TRUE(r.start(stand_in([](const std::filesystem::path& config, const std::filesystem::path&,
-                                  const std::function<void(double)>&, const std::atomic<bool>&) -> GuiExperimentOutcome {
+                                  const std::function<void(double)>&, const std::atomic<bool>&) -> experiment::RunOutcome {
                         throw FileError(config.string(), "cannot be opened");
                       }),
                       "/nonexistent/paper.toml", "/tmp/out"));
@@ -106,7 +106,7 @@ TEST(GuiExperimentRunner, TheDestructorCancelsAndJoinsARunStillGoing) {
                                      const std::function<void(double)>& progress, const std::atomic<bool>& cancel) {
                           try {
                             return endless(progress);
-                          } catch (const GuiExperimentCancelled&) {
+                          } catch (const experiment::RunCancelled&) {
                             saw_cancel = cancel.load();
                             throw;
                           }
@@ -118,4 +118,4 @@ TEST(GuiExperimentRunner, TheDestructorCancelsAndJoinsARunStillGoing) {
 }
 
 }  // namespace
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

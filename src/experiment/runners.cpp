@@ -1,4 +1,4 @@
-#include "telenano/experiment/gui_runners.hpp"
+#include "telenano/experiment/runners.hpp"
 
 #include <filesystem>
 #include <string>
@@ -11,25 +11,23 @@ namespace telenano::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-using viewer::GuiExperimentOutcome;
-using viewer::GuiQuantity;
 
 ExperimentConfig config_from(const fs::path& file) { return file.empty() ? paper_config() : load_config(file); }
 
 // What run_recorded and the figures of both touches write.
-void touch_files(GuiExperimentOutcome& o, const fs::path& out, const runtime::StackConfig& stack) {
+void touch_files(RunOutcome& o, const fs::path& out, const runtime::StackConfig& stack) {
   o.files = {out / "trace.csv", out / "summary.json", out / "force.png", out / "session.tnrec"};
   o.figure = out / "force.png";
   o.session = out / "session.tnrec";
   o.stack = stack;
 }
 
-// The runners' last parameter, cancel, is not read: the progress function
-// the GUI passes throws once it is set, and every run reports progress.
-GuiExperimentOutcome touch_z(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
-                             const std::atomic<bool>& /*cancel*/) {
+// The runners' last parameter, cancel, is not read: the caller's progress
+// function throws once it is set, and every run reports progress.
+RunOutcome touch_z(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
+                   const std::atomic<bool>& /*cancel*/) {
   const TouchZResult r = run_touch_z(config_from(config), out, progress);
-  GuiExperimentOutcome o;
+  RunOutcome o;
   o.summary = {{"pull-off", r.pull_off_N, "N"},
                {"predicted pull-off", r.predicted.pull_off_force, "N"},
                {"max repulsive", r.max_repulsive_N, "N"},
@@ -44,10 +42,10 @@ GuiExperimentOutcome touch_z(const fs::path& config, const fs::path& out, const 
   return o;
 }
 
-GuiExperimentOutcome touch_xy(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
-                              const std::atomic<bool>& /*cancel*/) {
+RunOutcome touch_xy(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
+                    const std::atomic<bool>& /*cancel*/) {
   const TouchXyResult r = run_touch_xy(config_from(config), out, progress);
-  GuiExperimentOutcome o;
+  RunOutcome o;
   o.summary = {{"Fx min", r.fx_min_N, "N"}, {"Fx max", r.fx_max_N, "N"}, {"Fy min", r.fy_min_N, "N"},
                {"Fy max", r.fy_max_N, "N"}, {"Fz min", r.fz_min_N, "N"}, {"Fz max", r.fz_max_N, "N"},
                {"ticks in contact", static_cast<double>(r.contact_ticks), ""}};
@@ -55,10 +53,10 @@ GuiExperimentOutcome touch_xy(const fs::path& config, const fs::path& out, const
   return o;
 }
 
-GuiExperimentOutcome deform_sequence(const fs::path& config, const fs::path& out,
-                                     const std::function<void(double)>& progress, const std::atomic<bool>& /*cancel*/) {
+RunOutcome deform_sequence(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
+                           const std::atomic<bool>& /*cancel*/) {
   const DeformSequenceResult r = run_deform_sequence(config_from(config), {}, out, true, progress);
-  GuiExperimentOutcome o;
+  RunOutcome o;
   for (const SequenceFrame& f : r.frames) {
     o.summary.push_back({f.name + ": Fz", f.f_T_S.z(), "N"});
     o.summary.push_back({f.name + ": dent", f.dent, "m"});
@@ -71,7 +69,7 @@ GuiExperimentOutcome deform_sequence(const fs::path& config, const fs::path& out
 
 }  // namespace
 
-std::vector<viewer::GuiExperiment> gui_experiments() {
+std::vector<Runner> runners() {
   return {{"touch-z", "Fig. 8: approach, contact, pull-off along z", touch_z},
           {"touch-xy", "Fig. 9: the tip pushed into a feature's flank along x", touch_xy},
           {"deform-sequence", "Fig. 10: four frames of a dent in polystyrene", deform_sequence}};

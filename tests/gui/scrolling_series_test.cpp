@@ -1,8 +1,8 @@
-#include "telenano/viewer/scrolling_series.hpp"
+#include "telenano/gui/scrolling_series.hpp"
 
 #include <gtest/gtest.h>
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 TEST(ScrollingSeries, KeepsTheNewestValuesOldestFirstFromTheOffset) {
@@ -23,4 +23,4 @@ TEST(ScrollingSeries, KeepsTheNewestValuesOldestFirstFromTheOffset) {
 }
 
 }  // namespace
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

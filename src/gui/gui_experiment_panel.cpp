@@ -13,26 +13,26 @@
 #include <imgui_stdlib.h>
 
 #include "gui_widgets.hpp"
-#include "image_texture.hpp"
 #include "telenano/core/error.hpp"
-#include "telenano/viewer/gui_app.hpp"
+#include "telenano/gui/gui_app.hpp"
 #include "telenano/viewer/image.hpp"
+#include "telenano/viewer/image_texture.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
-const GuiExperiment* find_experiment(const std::vector<GuiExperiment>& list, const std::string& name) {
-  const auto it = std::find_if(list.begin(), list.end(), [&](const GuiExperiment& e) { return e.name == name; });
+const experiment::Runner* find_experiment(const std::vector<experiment::Runner>& list, const std::string& name) {
+  const auto it = std::find_if(list.begin(), list.end(), [&](const experiment::Runner& e) { return e.name == name; });
   return it == list.end() ? nullptr : &*it;
 }
 
 }  // namespace
 
 bool GuiApp::run_experiment(const std::string& name, const std::string& config, const std::string& out) {
-  const GuiExperiment* e = find_experiment(options_.experiments, name);
+  const experiment::Runner* e = find_experiment(options_.experiments, name);
   if (e == nullptr) {
     std::string offered;
-    for (const GuiExperiment& x : options_.experiments) offered += (offered.empty() ? "" : ", ") + x.name;
+    for (const experiment::Runner& x : options_.experiments) offered += (offered.empty() ? "" : ", ") + x.name;
     error_ = fmt::format("experiment {}: not offered here (offered: {})", name, offered.empty() ? "none" : offered);
     return false;
   }
@@ -58,13 +58,13 @@ void GuiApp::follow_experiment() {
   if (!runner_.running()) return;
   switch (runner_.poll()) {
     case GuiExperimentRunner::State::finished: {
-      const GuiExperimentOutcome& o = *runner_.outcome();
+      const experiment::RunOutcome& o = *runner_.outcome();
       experiment_status_ = fmt::format("{} done: {} files in {}", runner_.name(), o.files.size(), run_out_);
       scroll_to_results_ = true;
       if (o.figure.empty()) break;
       try {
-        auto texture = std::make_unique<ImageTexture>();
-        texture->upload(read_png(o.figure));
+        auto texture = std::make_unique<viewer::ImageTexture>();
+        texture->upload(viewer::read_png(o.figure));
         figure_ = std::move(texture);
       } catch (const Error& err) {
         error_ = err.what();
@@ -85,7 +85,7 @@ void GuiApp::follow_experiment() {
 }
 
 bool GuiApp::replay_experiment() {
-  const std::optional<GuiExperimentOutcome>& o = runner_.outcome();
+  const std::optional<experiment::RunOutcome>& o = runner_.outcome();
   if (runner_.state() != GuiExperimentRunner::State::finished || !o || o->session.empty()) {
     error_ = "replay: no finished experiment with a recorded session";
     return false;
@@ -95,7 +95,7 @@ bool GuiApp::replay_experiment() {
   s.stack.device = "replay";
   s.stack.replay_session = o->session.string();
   s.stack.session.realtime = settings_.stack.session.realtime;  // the GUI's scheduling choice, not the run's
-  s.levelling = Levelling::none;   // the slave touches the surface the run touched
+  s.levelling = viewer::Levelling::none;   // the slave touches the surface the run touched
   s.instrument_from_stack = true;  // the run's contact pair and stage gains: the slave repeats it bit for bit
   return apply(s);
 }
@@ -105,13 +105,13 @@ int GuiApp::figure_width() const noexcept { return figure_ ? figure_->width() : 
 int GuiApp::figure_height() const noexcept { return figure_ ? figure_->height() : 0; }
 
 void GuiApp::panel_experiments() {
-  const std::vector<GuiExperiment>& list = options_.experiments;
+  const std::vector<experiment::Runner>& list = options_.experiments;
   if (find_experiment(list, experiment_pick_) == nullptr) {
     experiment_pick_ = list.front().name;
     experiment_out_ = default_experiment_out(experiment_pick_);
   }
   if (ImGui::BeginCombo("experiment", experiment_pick_.c_str())) {
-    for (const GuiExperiment& e : list) {
+    for (const experiment::Runner& e : list) {
       if (ImGui::Selectable(e.name.c_str(), e.name == experiment_pick_) && e.name != experiment_pick_) {
         // The folder follows the choice unless the user typed one.
         if (experiment_out_ == default_experiment_out(experiment_pick_)) experiment_out_ = default_experiment_out(e.name);
@@ -137,7 +137,7 @@ void GuiApp::panel_experiments() {
 void GuiApp::experiment_results() {
   if (scroll_to_results_) ImGui::SetScrollHereY(0.0f);  // a run just ended: its results at the column's top
   scroll_to_results_ = false;
-  const std::optional<GuiExperimentOutcome>& o = runner_.outcome();
+  const std::optional<experiment::RunOutcome>& o = runner_.outcome();
   const bool done = runner_.state() == GuiExperimentRunner::State::finished && o;
   if (!experiment_status_.empty()) {
     if (done) ImGui::PushStyleColor(ImGuiCol_Text, kGreen);
@@ -146,7 +146,7 @@ void GuiApp::experiment_results() {
   }
   if (!done) return;
   if (ImGui::BeginTable("summary", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
-    for (const GuiQuantity& q : o->summary) {
+    for (const experiment::Quantity& q : o->summary) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(q.name.c_str());
       ImGui::TableNextColumn();
@@ -172,4 +172,4 @@ void GuiApp::experiment_results() {
   }
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -1,4 +1,4 @@
-#include "telenano/viewer/gui_experiment.hpp"
+#include "telenano/gui/gui_experiment.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,11 +7,11 @@
 
 #include <fmt/format.h>
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 std::string default_experiment_out(const std::string& name) { return "telenano-experiments/" + name; }
 
-std::string format_quantity(const GuiQuantity& q) {
+std::string format_quantity(const experiment::Quantity& q) {
   if (q.unit.empty()) return fmt::format("{:.0f}", q.value);
   static constexpr std::array<const char*, 7> kPrefix{"p", "n", "\u00b5", "m", "", "k", "M"};
   const double a = std::abs(q.value);
@@ -29,10 +29,10 @@ GuiExperimentRunner::~GuiExperimentRunner() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool GuiExperimentRunner::start(const GuiExperiment& experiment, const std::filesystem::path& config,
+bool GuiExperimentRunner::start(const experiment::Runner& runner, const std::filesystem::path& config,
                                 const std::filesystem::path& out) {
   if (poll() == State::running) return false;
-  name_ = experiment.name;
+  name_ = runner.name;
   progress_.store(0.0, std::memory_order_relaxed);
   cancel_.store(false, std::memory_order_relaxed);
   done_.store(false, std::memory_order_relaxed);
@@ -42,15 +42,15 @@ bool GuiExperimentRunner::start(const GuiExperiment& experiment, const std::file
   outcome_.reset();
   error_.clear();
   state_ = State::running;
-  thread_ = std::thread([this, run = experiment.run, config, out] {
+  thread_ = std::thread([this, run = runner.run, config, out] {
     const std::function<void(double)> progress = [this](double f) {
       progress_.store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);
-      if (cancel_.load(std::memory_order_relaxed)) throw GuiExperimentCancelled{};
+      if (cancel_.load(std::memory_order_relaxed)) throw experiment::RunCancelled{};
     };
     try {
       if (!run) throw std::runtime_error("no runner");
       result_ = run(config, out, progress, cancel_);
-    } catch (const GuiExperimentCancelled&) {
+    } catch (const experiment::RunCancelled&) {
       thread_cancelled_ = true;
     } catch (const std::exception& e) {
       // Bad configuration, unwritable folder, or no headless GL for a runner
@@ -77,4 +77,4 @@ GuiExperimentRunner::State GuiExperimentRunner::poll() {
   return state_;
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

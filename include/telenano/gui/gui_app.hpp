@@ -1,6 +1,6 @@
 // The GUI without its window: the teleoperation session (its own
 // runtime::TeleopStack, or a session handed in whose slave runs elsewhere:
-// gui_session.hpp) on its haptic thread, seen through the renderer, with the panels of the
+// gui_session.hpp) on its haptic thread, seen through the viewer's renderer, with the panels of the
 // paper's interface and a few more (surface, probe and materials, scaling and
 // gains, device, recording, live plots, loop times, and the paper's
 // experiments run in the background and replayed in the view). The GLFW window
@@ -22,17 +22,18 @@
 #include <vector>
 
 #include "telenano/core/math.hpp"
+#include "telenano/gui/gui_experiment.hpp"
+#include "telenano/gui/gui_session.hpp"
+#include "telenano/gui/gui_settings.hpp"
+#include "telenano/gui/scrolling_series.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
-#include "telenano/viewer/gui_experiment.hpp"
-#include "telenano/viewer/gui_session.hpp"
-#include "telenano/viewer/gui_settings.hpp"
+#include "telenano/viewer/image_texture.hpp"
 #include "telenano/viewer/renderer.hpp"
 #include "telenano/viewer/scene.hpp"
-#include "telenano/viewer/scrolling_series.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 // The mouse and keys over the 3-D view for one frame (from ImGui's io in the
 // window, set directly by the tests).
@@ -60,7 +61,7 @@ ViewRect view_rect(int width, int height) noexcept;
 
 struct GuiOptions {
   bool start_session = true;  // run the haptic thread (tests of the panels alone may not)
-  std::vector<GuiExperiment> experiments;  // what the Experiments panel offers (empty: no panel)
+  std::vector<experiment::Runner> experiments;  // what the Experiments panel offers (empty: no panel)
   // A session built outside the GUI (telenano master: a slave station over
   // DDS), shown and driven instead of a stack of the GUI's own; it must
   // outlive the GuiApp. The GUI starts it (start_session) but does not stop
@@ -69,8 +70,7 @@ struct GuiOptions {
   GuiSession* external_session = nullptr;
 };
 
-class ImageTexture;  // the figure's GL texture (private to the viewer)
-class StackSession;  // the GUI's own session (private to the viewer)
+class StackSession;  // the GUI's own session (private to the gui module)
 
 class GuiApp {
  public:
@@ -133,8 +133,8 @@ class GuiApp {
   bool external() const noexcept { return options_.external_session != nullptr; }
   // The session's deformation events replayed on the display's scan so far.
   std::uint64_t dents_shown() const noexcept { return dents_shown_; }
-  const Renderer& renderer() const noexcept { return renderer_; }
-  Scene& scene() noexcept { return scene_; }
+  const viewer::Renderer& renderer() const noexcept { return renderer_; }
+  viewer::Scene& scene() noexcept { return scene_; }
   // Where the mouse has put the virtual device's cursor, in D [m].
   const Vec3& cursor_D() const noexcept { return cursor_D_; }
   bool deadman() const noexcept { return deadman_; }
@@ -178,8 +178,8 @@ class GuiApp {
   std::unique_ptr<deformation::SurfaceDeformer> display_deformer_;  // replays the session's dent events
   std::unique_ptr<runtime::Recorder> recorder_;
   std::string levelled_file_;  // the levelled scan written for the stack ("" when none)
-  Renderer renderer_;
-  Scene scene_;
+  viewer::Renderer renderer_;
+  viewer::Scene scene_;
   Plots plots_;
   runtime::DurationHistogram frame_times_;
   Vec3 cursor_D_ = Vec3::Zero();
@@ -195,7 +195,7 @@ class GuiApp {
 
   // The Experiments panel.
   GuiExperimentRunner runner_;
-  std::unique_ptr<ImageTexture> figure_;  // of the last finished run
+  std::unique_ptr<viewer::ImageTexture> figure_;  // of the last finished run
   std::string experiment_status_;
   std::string experiment_pick_;    // the panel's choice (a name in options_.experiments)
   std::string experiment_config_;  // its config field ("" : the paper's values)
@@ -205,4 +205,4 @@ class GuiApp {
   bool scroll_to_results_ = false; // scroll the column to the results at the next frame (a run ended)
 };
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -1,4 +1,4 @@
-#include "telenano/viewer/gui_settings.hpp"
+#include "telenano/gui/gui_settings.hpp"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include "telenano/physics/materials.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 
 GuiSettings default_gui_settings() {
   GuiSettings s;
@@ -39,4 +39,4 @@ runtime::StackConfig stack_config(const GuiSettings& s, const std::string& surfa
   return c;
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

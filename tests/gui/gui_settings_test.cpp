@@ -1,4 +1,4 @@
-#include "telenano/viewer/gui_settings.hpp"
+#include "telenano/gui/gui_settings.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include "telenano/physics/materials.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 TEST(GuiSettings, DefaultsAreTheMouseOnThePapersSetup) {
@@ -63,4 +63,4 @@ TEST(GuiSettings, BadChoicesAreNamed) {
 }
 
 }  // namespace
-}  // namespace telenano::viewer
+}  // namespace telenano::gui

@@ -11,12 +11,12 @@
 #include <imgui_stdlib.h>
 
 #include "gui_widgets.hpp"
+#include "telenano/gui/gui_app.hpp"
 #include "telenano/master/device_specs.hpp"
 #include "telenano/physics/materials.hpp"
 #include "telenano/viewer/axis_ticks.hpp"
-#include "telenano/viewer/gui_app.hpp"
 
-namespace telenano::viewer {
+namespace telenano::gui {
 namespace {
 
 constexpr float kPanelWidth = 380.0f;   // left column [px]
@@ -94,8 +94,8 @@ void GuiApp::panel_surface() {
     panel_surface_choice();
   }
   if (session_ != nullptr) {
-    const SurfaceInfo& i = renderer_.info();
-    const LengthUnit u = length_unit(std::max(i.xreal, i.yreal));
+    const viewer::SurfaceInfo& i = renderer_.info();
+    const viewer::LengthUnit u = viewer::length_unit(std::max(i.xreal, i.yreal));
     ImGui::TextDisabled("%s: %zu x %zu px, %.3g x %.3g %s, z %.4g .. %.4g nm", session_->surface_format().c_str(), i.xres,
                         i.yres, i.xreal * u.per_metre, i.yreal * u.per_metre, std::string(u.name).c_str(), 1e9 * i.z_lo,
                         1e9 * i.z_hi);
@@ -109,9 +109,9 @@ void GuiApp::panel_surface_choice() {
   std::string pick = "synthetic...";
   if (combo("##synthetic", pick, kSynthetic)) surface_edit_ = pick;
   ImGui::InputInt("channel (-1: first)", &edit_.stack.channel);
-  std::string level(levelling_name(edit_.levelling));
+  std::string level(viewer::levelling_name(edit_.levelling));
   if (combo("levelling", level, std::array<const char*, 3>{"none", "plane", "lines"}))
-    edit_.levelling = levelling_by_name(level);
+    edit_.levelling = viewer::levelling_by_name(level);
   if (ImGui::Button("Open")) {
     GuiSettings s = edit_;
     s.stack.surface = surface_edit_;
@@ -120,19 +120,19 @@ void GuiApp::panel_surface_choice() {
 }
 
 void GuiApp::panel_view() {
-  int view = scene_.view == ViewMode::image_2d ? 1 : 0;
+  int view = scene_.view == viewer::ViewMode::image_2d ? 1 : 0;
   ImGui::RadioButton("3-D surface", &view, 0);
   ImGui::SameLine();
   ImGui::RadioButton("2-D image", &view, 1);
-  scene_.view = view == 1 ? ViewMode::image_2d : ViewMode::surface_3d;
-  std::string palette(palette_name(scene_.palette));
+  scene_.view = view == 1 ? viewer::ViewMode::image_2d : viewer::ViewMode::surface_3d;
+  std::string palette(viewer::palette_name(scene_.palette));
   if (combo("palette", palette, std::array<const char*, 4>{"gray", "gold", "afmhot", "viridis"}))
-    scene_.palette = palette_by_name(palette);
-  int log = scene_.force.scale == ForceScale::log ? 1 : 0;
+    scene_.palette = viewer::palette_by_name(palette);
+  int log = scene_.force.scale == viewer::ForceScale::log ? 1 : 0;
   ImGui::RadioButton("cone linear in |F|", &log, 0);
   ImGui::SameLine();
   ImGui::RadioButton("log", &log, 1);
-  scene_.force.scale = log == 1 ? ForceScale::log : ForceScale::linear;
+  scene_.force.scale = log == 1 ? viewer::ForceScale::log : viewer::ForceScale::linear;
   double full = scene_.force.full_scale;
   if (input_scaled("full cone at [nN]", full, 1e9, "%.1f") && full > scene_.force.floor) scene_.force.full_scale = full;
   ImGui::Checkbox("axes", &scene_.show_axes);
@@ -140,7 +140,7 @@ void GuiApp::panel_view() {
   ImGui::Checkbox("colour bar", &scene_.show_colour_bar);
   ImGui::SameLine();
   ImGui::Checkbox("readout", &scene_.show_readout);
-  if (ImGui::Button("Reset camera")) scene_.camera = OrbitCamera{};
+  if (ImGui::Button("Reset camera")) scene_.camera = viewer::OrbitCamera{};
   ImGui::TextDisabled("left drag: device x-y; wheel, PgUp/PgDn: z;");
   ImGui::TextDisabled("right drag: orbit; middle: pan; ctrl+wheel: zoom");
 }
@@ -333,4 +333,4 @@ void GuiApp::panel_loop_times() {
     ImGui::Text("%llu missed deadlines", static_cast<unsigned long long>(session_->session().stats().missed.load()));
 }
 
-}  // namespace telenano::viewer
+}  // namespace telenano::gui
