@@ -53,7 +53,7 @@ void run_render(const RenderOptions& o) {
   if (o.out.empty()) throw InvalidParameter("--out", "(missing)", "required: the PNG file to write");
   viewer::Scene scene;
   if (o.view == "2d") {
-    scene.view = viewer::ViewMode::image_2d;
+    scene.view = viewer::ViewMode::kImage2d;
   } else if (o.view != "3d") {
     throw InvalidParameter("--view", o.view, "must be 3d or 2d");
   }
@@ -61,7 +61,7 @@ void run_render(const RenderOptions& o) {
   const auto [w, h] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1024x768");
   if (w != std::floor(w) || h != std::floor(h)) throw InvalidParameter("--size", o.size, "must be whole pixels");
   if (o.force_scale == "log") {
-    scene.force.scale = viewer::ForceScale::log;
+    scene.force.scale = viewer::ForceScale::kLog;
   } else if (o.force_scale != "linear") {
     throw InvalidParameter("--force-scale", o.force_scale, "must be linear or log");
   }

@@ -139,7 +139,7 @@ DeformSequenceResult run_deform_sequence(const ExperimentConfig& config, const D
       scene.tip.f_T_S = f.f_T_S;
       scene.tip.in_contact = f.in_contact;
       // Log scale: the 1 nN of attraction and the 100 nN of a push both show.
-      scene.force.scale = viewer::ForceScale::log;
+      scene.force.scale = viewer::ForceScale::kLog;
       scene.force.floor = 0.1e-9;
       scene.force.full_scale = 300e-9;
       const viewer::ScreenPoint ball = viewer::make_view_transform(scene.camera, scene.view, frame, still.width, still.height)

@@ -48,13 +48,13 @@ void plot_force_figure(const std::vector<TraceRow>& rows, const ForcePlot& plot,
   // Decimate to at most ~4000 points per curve: more does not show at this size.
   const std::size_t stride = std::max<std::size_t>(1, rows.size() / 4000);
   std::vector<PLFLT> t;
-  std::vector<std::vector<PLFLT>> m(plot.master_axes.size()), f(plot.force_axes.size());
+  std::vector<std::vector<PLFLT>> master_mm(plot.master_axes.size()), force_nN(plot.force_axes.size());
   for (std::size_t i = 0; i < rows.size(); i += stride) {
     t.push_back(rows[i].t);
     for (std::size_t k = 0; k < plot.master_axes.size(); ++k)
-      m[k].push_back(1e3 * rows[i].p_DM[plot.master_axes[k]]);
+      master_mm[k].push_back(1e3 * rows[i].p_DM[plot.master_axes[k]]);
     for (std::size_t k = 0; k < plot.force_axes.size(); ++k)
-      f[k].push_back(1e9 * rows[i].f_T_S[plot.force_axes[k]]);
+      force_nN[k].push_back(1e9 * rows[i].f_T_S[plot.force_axes[k]]);
   }
 
   // A fresh PLplot stream per figure, so figures never share state.
@@ -73,8 +73,8 @@ void plot_force_figure(const std::vector<TraceRow>& rows, const ForcePlot& plot,
   plscol0(9, 30, 60, 200);     // y blue
   plscol0(3, 20, 140, 60);     // z green
   plssub(1, 2);
-  panel(t, m, plot.master_axes, "master position [mm]", plot.title.c_str());
-  panel(t, f, plot.force_axes, "tip force [nN]", "force on the tip (> 0 repulsive)");
+  panel(t, master_mm, plot.master_axes, "master position [mm]", plot.title.c_str());
+  panel(t, force_nN, plot.force_axes, "tip force [nN]", "force on the tip (> 0 repulsive)");
   plend1();
   plsstrm(previous);
   std::error_code ec;

@@ -77,8 +77,8 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
   kz_ = session.kz();
   tip_radius_ = session.tip_radius();
   cursor_D_ = Vec3::Zero();
-  for (ScrollingSeries* p : {&plots_.fx, &plots_.fy, &plots_.fz, &plots_.deflection, &plots_.x, &plots_.y, &plots_.z,
-                             &plots_.master_y})
+  for (ScrollingSeries* p : {&plots_.fx_nN, &plots_.fy_nN, &plots_.fz_nN, &plots_.deflection_nm, &plots_.x_nm,
+                             &plots_.y_nm, &plots_.z_nm, &plots_.master_y_mm})
     p->clear();
   last_tick_ = 0;
   if (options_.start_session) session.start();
@@ -86,7 +86,7 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
 
 void GuiApp::build(const GuiSettings& s) {
   std::string file;
-  if (s.levelling != viewer::Levelling::none) {
+  if (s.levelling != viewer::Levelling::kNone) {
     const surface::HeightMap levelled = viewer::load_display_surface(s.stack.surface, s.stack.channel, s.levelling);
     file = levelled_file_name();
     surface::write_gsf_file(file, levelled);
@@ -191,20 +191,20 @@ void GuiApp::follow_session() {
   if (snap.tick == last_tick_) return;
   last_tick_ = snap.tick;
   const Vec3 rel = snap.sensed.p_ST - session_->start_point();
-  plots_.fx.push(static_cast<float>(1e9 * f.x()));
-  plots_.fy.push(static_cast<float>(1e9 * f.y()));
-  plots_.fz.push(static_cast<float>(1e9 * f.z()));
-  plots_.deflection.push(static_cast<float>(1e9 * snap.sensed.deflection));
-  plots_.x.push(static_cast<float>(1e9 * rel.x()));
-  plots_.y.push(static_cast<float>(1e9 * rel.y()));
-  plots_.z.push(static_cast<float>(1e9 * rel.z()));
-  plots_.master_y.push(static_cast<float>(1e3 * snap.device.p_DM.y()));
+  plots_.fx_nN.push(static_cast<float>(1e9 * f.x()));
+  plots_.fy_nN.push(static_cast<float>(1e9 * f.y()));
+  plots_.fz_nN.push(static_cast<float>(1e9 * f.z()));
+  plots_.deflection_nm.push(static_cast<float>(1e9 * snap.sensed.deflection));
+  plots_.x_nm.push(static_cast<float>(1e9 * rel.x()));
+  plots_.y_nm.push(static_cast<float>(1e9 * rel.y()));
+  plots_.z_nm.push(static_cast<float>(1e9 * rel.z()));
+  plots_.master_y_mm.push(static_cast<float>(1e3 * snap.device.p_DM.y()));
 }
 
 void GuiApp::handle_input(const GuiInput& in, double dt) {
   master::VirtualDevice* device = session_ != nullptr ? session_->virtual_device() : nullptr;
   const double step = in.shift ? kFine : 1.0;
-  const bool flat = scene_.view == viewer::ViewMode::image_2d;
+  const bool flat = scene_.view == viewer::ViewMode::kImage2d;
   if (in.over_view) {
     if (in.left && device != nullptr) {
       // Screen right and up, turned by the camera's azimuth into S, then

@@ -31,7 +31,7 @@ GuiExperimentRunner::~GuiExperimentRunner() {
 
 bool GuiExperimentRunner::start(const experiment::Runner& runner, const std::filesystem::path& config,
                                 const std::filesystem::path& out) {
-  if (poll() == State::running) return false;
+  if (poll() == State::kRunning) return false;
   name_ = runner.name;
   progress_.store(0.0, std::memory_order_relaxed);
   cancel_.store(false, std::memory_order_relaxed);
@@ -41,7 +41,7 @@ bool GuiExperimentRunner::start(const experiment::Runner& runner, const std::fil
   thread_cancelled_ = false;
   outcome_.reset();
   error_.clear();
-  state_ = State::running;
+  state_ = State::kRunning;
   thread_ = std::thread([this, run = runner.run, config, out] {
     const std::function<void(double)> progress = [this](double f) {
       progress_.store(std::clamp(f, 0.0, 1.0), std::memory_order_relaxed);
@@ -63,16 +63,16 @@ bool GuiExperimentRunner::start(const experiment::Runner& runner, const std::fil
 }
 
 GuiExperimentRunner::State GuiExperimentRunner::poll() {
-  if (state_ != State::running || !done_.load(std::memory_order_acquire)) return state_;
+  if (state_ != State::kRunning || !done_.load(std::memory_order_acquire)) return state_;
   thread_.join();
   if (thread_cancelled_) {
-    state_ = State::cancelled;
+    state_ = State::kCancelled;
   } else if (!thread_error_.empty()) {
     error_ = std::move(thread_error_);
-    state_ = State::failed;
+    state_ = State::kFailed;
   } else {
     outcome_ = std::move(result_);
-    state_ = State::finished;
+    state_ = State::kFinished;
   }
   return state_;
 }

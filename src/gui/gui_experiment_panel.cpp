@@ -57,7 +57,7 @@ bool GuiApp::run_experiment(const std::string& name, const std::string& config, 
 void GuiApp::follow_experiment() {
   if (!runner_.running()) return;
   switch (runner_.poll()) {
-    case GuiExperimentRunner::State::finished: {
+    case GuiExperimentRunner::State::kFinished: {
       const experiment::RunOutcome& o = *runner_.outcome();
       experiment_status_ = fmt::format("{} done: {} files in {}", runner_.name(), o.files.size(), run_out_);
       scroll_to_results_ = true;
@@ -71,11 +71,11 @@ void GuiApp::follow_experiment() {
       }
       break;
     }
-    case GuiExperimentRunner::State::failed:
+    case GuiExperimentRunner::State::kFailed:
       error_ = runner_.error();
       experiment_status_ = fmt::format("{} failed", runner_.name());
       break;
-    case GuiExperimentRunner::State::cancelled:
+    case GuiExperimentRunner::State::kCancelled:
       experiment_status_ = fmt::format("{} cancelled at {:.0f} %; the files it had written are in {}", runner_.name(),
                                        100.0 * runner_.progress(), run_out_);
       break;
@@ -86,7 +86,7 @@ void GuiApp::follow_experiment() {
 
 bool GuiApp::replay_experiment() {
   const std::optional<experiment::RunOutcome>& o = runner_.outcome();
-  if (runner_.state() != GuiExperimentRunner::State::finished || !o || o->session.empty()) {
+  if (runner_.state() != GuiExperimentRunner::State::kFinished || !o || o->session.empty()) {
     error_ = "replay: no finished experiment with a recorded session";
     return false;
   }
@@ -95,7 +95,7 @@ bool GuiApp::replay_experiment() {
   s.stack.device = "replay";
   s.stack.replay_session = o->session.string();
   s.stack.session.realtime = settings_.stack.session.realtime;  // the GUI's scheduling choice, not the run's
-  s.levelling = viewer::Levelling::none;   // the slave touches the surface the run touched
+  s.levelling = viewer::Levelling::kNone;   // the slave touches the surface the run touched
   s.instrument_from_stack = true;  // the run's contact pair and stage gains: the slave repeats it bit for bit
   return apply(s);
 }
@@ -138,7 +138,7 @@ void GuiApp::experiment_results() {
   if (scroll_to_results_) ImGui::SetScrollHereY(0.0f);  // a run just ended: its results at the column's top
   scroll_to_results_ = false;
   const std::optional<experiment::RunOutcome>& o = runner_.outcome();
-  const bool done = runner_.state() == GuiExperimentRunner::State::finished && o;
+  const bool done = runner_.state() == GuiExperimentRunner::State::kFinished && o;
   if (!experiment_status_.empty()) {
     if (done) ImGui::PushStyleColor(ImGuiCol_Text, kGreen);
     ImGui::TextWrapped("%s", experiment_status_.c_str());

@@ -120,19 +120,19 @@ void GuiApp::panel_surface_choice() {
 }
 
 void GuiApp::panel_view() {
-  int view = scene_.view == viewer::ViewMode::image_2d ? 1 : 0;
+  int view = scene_.view == viewer::ViewMode::kImage2d ? 1 : 0;
   ImGui::RadioButton("3-D surface", &view, 0);
   ImGui::SameLine();
   ImGui::RadioButton("2-D image", &view, 1);
-  scene_.view = view == 1 ? viewer::ViewMode::image_2d : viewer::ViewMode::surface_3d;
+  scene_.view = view == 1 ? viewer::ViewMode::kImage2d : viewer::ViewMode::kSurface3d;
   std::string palette(viewer::palette_name(scene_.palette));
   if (combo("palette", palette, std::array<const char*, 4>{"gray", "gold", "afmhot", "viridis"}))
     scene_.palette = viewer::palette_by_name(palette);
-  int log = scene_.force.scale == viewer::ForceScale::log ? 1 : 0;
+  int log = scene_.force.scale == viewer::ForceScale::kLog ? 1 : 0;
   ImGui::RadioButton("cone linear in |F|", &log, 0);
   ImGui::SameLine();
   ImGui::RadioButton("log", &log, 1);
-  scene_.force.scale = log == 1 ? viewer::ForceScale::log : viewer::ForceScale::linear;
+  scene_.force.scale = log == 1 ? viewer::ForceScale::kLog : viewer::ForceScale::kLinear;
   double full = scene_.force.full_scale;
   if (input_scaled("full cone at [nN]", full, 1e9, "%.1f") && full > scene_.force.floor) scene_.force.full_scale = full;
   ImGui::Checkbox("axes", &scene_.show_axes);
@@ -274,14 +274,14 @@ void GuiApp::window_plots(float x, float y, float w, float h) {
       const ScrollingSeries* series;
       const char* unit;
     };
-    const std::array<Row, 8> rows{{{"Fx", &plots_.fx, "nN"},
-                                   {"Fy", &plots_.fy, "nN"},
-                                   {"Fz", &plots_.fz, "nN"},
-                                   {"deflection", &plots_.deflection, "nm"},
-                                   {"x", &plots_.x, "nm"},
-                                   {"y", &plots_.y, "nm"},
-                                   {"z", &plots_.z, "nm"},
-                                   {"master y", &plots_.master_y, "mm"}}};
+    const std::array<Row, 8> rows{{{"Fx", &plots_.fx_nN, "nN"},
+                                   {"Fy", &plots_.fy_nN, "nN"},
+                                   {"Fz", &plots_.fz_nN, "nN"},
+                                   {"deflection", &plots_.deflection_nm, "nm"},
+                                   {"x", &plots_.x_nm, "nm"},
+                                   {"y", &plots_.y_nm, "nm"},
+                                   {"z", &plots_.z_nm, "nm"},
+                                   {"master y", &plots_.master_y_mm, "mm"}}};
     if (ImGui::BeginTable("plots", 4)) {
       const float plot_w = std::max(60.0f, w / 4.0f - 16.0f);
       const float plot_h = std::max(30.0f, (h - 60.0f) / 2.0f - 18.0f);

@@ -104,7 +104,7 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
   GuiApp app(settings, app_options);
   // A run asked for at the start: its failure shows in the window like any other.
   if (!options.experiment.empty()) app.run_experiment(options.experiment, options.experiment_config, options.experiment_out);
-  app.scene().view = options.view_2d ? viewer::ViewMode::image_2d : viewer::ViewMode::surface_3d;
+  app.scene().view = options.view_2d ? viewer::ViewMode::kImage2d : viewer::ViewMode::kSurface3d;
   app.scene().palette = viewer::palette_by_name(options.palette);
   auto start = std::chrono::steady_clock::now();
   auto last = start;

@@ -62,7 +62,7 @@ void OrbitCamera::orbit(double dyaw, double dpitch) noexcept {
 
 void OrbitCamera::pan(double right, double up, ViewMode mode) noexcept {
   if (!std::isfinite(right) || !std::isfinite(up)) return;
-  if (mode == ViewMode::image_2d) {
+  if (mode == ViewMode::kImage2d) {
     // The visible height at zoom 1 is about the scan's size (1 G unit).
     const double scale = distance / kDefaultDistance;
     target += Vec3{-right * scale, -up * scale, 0.0};
@@ -111,7 +111,7 @@ ViewTransform make_view_transform(const OrbitCamera& camera, ViewMode mode, cons
   v.width = std::max(width, 1);
   v.height = std::max(height, 1);
   const double w = v.width, h = v.height;
-  if (mode == ViewMode::image_2d) {
+  if (mode == ViewMode::kImage2d) {
     // Straight down, x right, y up; the zoom-1 image fills image_box_2d.
     const PixelBox box = image_box_2d(frame, v.width, v.height);
     const double zoom = kDefaultDistance / camera.distance;

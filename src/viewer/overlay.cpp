@@ -208,7 +208,7 @@ void draw_overlay(ImDrawList& list, const Renderer& renderer, const Scene& scene
   const Painter pt{list, {origin_x, origin_y}, view};
   list.PushClipRect({origin_x, origin_y}, {origin_x + static_cast<float>(width), origin_y + static_cast<float>(height)});
   if (scene.show_axes) {
-    if (scene.view == ViewMode::image_2d) {
+    if (scene.view == ViewMode::kImage2d) {
       axes_2d(pt, renderer);
     } else {
       axes_3d(pt, renderer);

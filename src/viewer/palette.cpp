@@ -76,7 +76,7 @@ PaletteTable make_viridis() {
   return from_stops(stops);
 }
 
-constexpr std::array<Palette, 4> kAll{Palette::gray, Palette::gold, Palette::afmhot, Palette::viridis};
+constexpr std::array<Palette, 4> kAll{Palette::kGray, Palette::kGold, Palette::kAfmhot, Palette::kViridis};
 
 }  // namespace
 
@@ -86,10 +86,10 @@ const PaletteTable& palette_table(Palette p) noexcept {
   static const PaletteTable afmhot = make_afmhot();
   static const PaletteTable viridis = make_viridis();
   switch (p) {
-    case Palette::gold: return gold;
-    case Palette::afmhot: return afmhot;
-    case Palette::viridis: return viridis;
-    case Palette::gray: break;
+    case Palette::kGold: return gold;
+    case Palette::kAfmhot: return afmhot;
+    case Palette::kViridis: return viridis;
+    case Palette::kGray: break;
   }
   return gray;
 }
@@ -103,10 +103,10 @@ Rgb8 palette_colour(Palette p, double t) noexcept {
 
 std::string_view palette_name(Palette p) noexcept {
   switch (p) {
-    case Palette::gold: return "gold";
-    case Palette::afmhot: return "afmhot";
-    case Palette::viridis: return "viridis";
-    case Palette::gray: break;
+    case Palette::kGold: return "gold";
+    case Palette::kAfmhot: return "afmhot";
+    case Palette::kViridis: return "viridis";
+    case Palette::kGray: break;
   }
   return "gray";
 }
@@ -116,7 +116,7 @@ std::span<const Palette> all_palettes() noexcept { return kAll; }
 Palette palette_by_name(std::string_view name) {
   for (Palette p : kAll)
     if (palette_name(p) == name) return p;
-  if (name == "grey") return Palette::gray;
+  if (name == "grey") return Palette::kGray;
   throw InvalidParameter("palette", name, "must be one of gray, gold, afmhot, viridis");
 }
 

@@ -30,13 +30,13 @@ double fps(const FrameTimes& t) { return 1.0 / median(t.frame); }
 
 RenderBenchFigures bench_render(int width, int height, int frames) {
   RenderBenchFigures f;
-  f.fps_200 = fps(time_case(200, SurfaceMesh::lod_grid, width, height, frames));
-  f.fps_1024 = fps(time_case(1024, SurfaceMesh::lod_grid, width, height, frames));
-  const FrameTimes t4096 = time_case(4096, SurfaceMesh::lod_grid, width, height, frames);
+  f.fps_200 = fps(time_case(200, SurfaceMesh::kLodGrid, width, height, frames));
+  f.fps_1024 = fps(time_case(1024, SurfaceMesh::kLodGrid, width, height, frames));
+  const FrameTimes t4096 = time_case(4096, SurfaceMesh::kLodGrid, width, height, frames);
   f.fps_4096 = fps(t4096);
   f.patch_upload_ms = 1e3 * median(t4096.upload);
   // The baseline runs at a few FPS: fewer frames give the same median.
-  f.fps_1024_full_mesh = fps(time_case(1024, SurfaceMesh::full_mesh, width, height, std::max(3, frames / 6)));
+  f.fps_1024_full_mesh = fps(time_case(1024, SurfaceMesh::kFullMesh, width, height, std::max(3, frames / 6)));
   return f;
 }
 

@@ -68,7 +68,7 @@ void Renderer::set_surface(const surface::HeightMap& map) {
   HeightPyramid pyramid;
   pyramid.build(map, frame.z_ref);
   gl_->height.create(pyramid);
-  if (options_.mesh == SurfaceMesh::full_mesh) gl_->full.create(pyramid, frame);
+  if (options_.mesh == SurfaceMesh::kFullMesh) gl_->full.create(pyramid, frame);
   pyramid_ = std::move(pyramid);
   frame_ = frame;
   const auto [lo, hi] = map.z_range();
@@ -81,7 +81,7 @@ bool Renderer::update_patch(const surface::HeightMap& map, const deformation::Pi
   LevelRects dirty{};
   if (!pyramid_.update(map, rect, dirty)) return false;
   gl_->height.upload(pyramid_, dirty);
-  if (options_.mesh == SurfaceMesh::full_mesh) gl_->full.update(pyramid_, dirty[0]);
+  if (options_.mesh == SurfaceMesh::kFullMesh) gl_->full.update(pyramid_, dirty[0]);
   return true;
 }
 
@@ -156,10 +156,10 @@ void Renderer::draw(const Scene& scene, int width, int height) {
   const double floor_G = (info_.z_lo - frame_.z_ref) * frame_.z_scale();
   const double top_G = (info_.z_hi - frame_.z_ref) * frame_.z_scale();
 
-  if (scene.view == ViewMode::image_2d) {
+  if (scene.view == ViewMode::kImage2d) {
     // Far below anything the tip glyphs reach: they always draw over the image.
     gl_->image.draw(ctx, static_cast<float>(floor_G - 10.0));
-  } else if (options_.mesh == SurfaceMesh::full_mesh) {
+  } else if (options_.mesh == SurfaceMesh::kFullMesh) {
     stats_.triangles = gl_->full.draw(ctx);
   } else {
     // The slab gets a margin for dents below the scan's minimum.
@@ -178,7 +178,7 @@ void Renderer::draw(const Scene& scene, int width, int height) {
     if (scene.tip.f_T_S.allFinite()) gl_->markers.draw_cone(ctx, force_cone(ball_G, scene.tip.f_T_S, scene.force));
     // Seen from above the cone would hide the ball and its contact colour:
     // in the 2-D view the ball is drawn over everything.
-    if (scene.view == ViewMode::image_2d) glDisable(GL_DEPTH_TEST);
+    if (scene.view == ViewMode::kImage2d) glDisable(GL_DEPTH_TEST);
     gl_->markers.draw_ball(ctx, ball_G, kBallRadius, scene.tip.in_contact);
     glEnable(GL_DEPTH_TEST);
   }

@@ -13,17 +13,17 @@
 namespace telenano::viewer {
 
 Levelling levelling_by_name(std::string_view name) {
-  if (name == "none") return Levelling::none;
-  if (name == "plane") return Levelling::plane;
-  if (name == "lines") return Levelling::lines;
+  if (name == "none") return Levelling::kNone;
+  if (name == "plane") return Levelling::kPlane;
+  if (name == "lines") return Levelling::kLines;
   throw InvalidParameter("--level", name, "must be none, plane or lines");
 }
 
 std::string_view levelling_name(Levelling l) noexcept {
   switch (l) {
-    case Levelling::plane: return "plane";
-    case Levelling::lines: return "lines";
-    case Levelling::none: break;
+    case Levelling::kPlane: return "plane";
+    case Levelling::kLines: return "lines";
+    case Levelling::kNone: break;
   }
   return "none";
 }
@@ -60,9 +60,9 @@ surface::HeightMap load_display_surface(std::string_view spec, int channel, Leve
   } catch (const InvalidParameter& e) {
     throw Error(fmt::format("{}: cannot be shown: {}", spec, e.what()));
   }
-  if (levelling == Levelling::plane) surface::level_plane(map);
-  if (levelling == Levelling::lines) surface::flatten_lines(map);
-  if (levelling != Levelling::none) check_displayable(map, "surface (levelled)");
+  if (levelling == Levelling::kPlane) surface::level_plane(map);
+  if (levelling == Levelling::kLines) surface::flatten_lines(map);
+  if (levelling != Levelling::kNone) check_displayable(map, "surface (levelled)");
   return map;
 }
 

@@ -8,7 +8,7 @@ namespace telenano::viewer {
 double cone_length(const ForceGlyph& glyph, double magnitude) noexcept {
   if (!std::isfinite(magnitude) || !(glyph.floor > 0.0) || !(glyph.full_scale > glyph.floor)) return 0.0;
   if (magnitude < glyph.floor) return 0.0;
-  if (glyph.scale == ForceScale::log) {
+  if (glyph.scale == ForceScale::kLog) {
     const double s = std::log(magnitude / glyph.floor) / std::log(glyph.full_scale / glyph.floor);
     return kConeMinLength + (kConeMaxLength - kConeMinLength) * std::clamp(s, 0.0, 1.0);
   }
@@ -41,14 +41,14 @@ TipLines tip_lines(const DisplayFrame& frame, const Vec3& ball_G, double surface
   };
   const double x0 = -frame.half_x(), y0 = -frame.half_y();  // the axes' corner, S origin
   const Vec3& p = ball_G;
-  add(p, {p.x(), p.y(), surface_z_G}, LineKind::to_surface);
+  add(p, {p.x(), p.y(), surface_z_G}, LineKind::kToSurface);
   const Vec3 on_xz{p.x(), y0, p.z()};  // in the vertical plane of the x axis
-  add(p, on_xz, LineKind::to_axis);
-  add(on_xz, {p.x(), y0, floor_z_G}, LineKind::to_axis);
-  add(on_xz, {x0, y0, p.z()}, LineKind::to_axis);
+  add(p, on_xz, LineKind::kToAxis);
+  add(on_xz, {p.x(), y0, floor_z_G}, LineKind::kToAxis);
+  add(on_xz, {x0, y0, p.z()}, LineKind::kToAxis);
   const Vec3 on_yz{x0, p.y(), p.z()};  // in the vertical plane of the y axis
-  add(p, on_yz, LineKind::to_axis);
-  add(on_yz, {x0, p.y(), floor_z_G}, LineKind::to_axis);
+  add(p, on_yz, LineKind::kToAxis);
+  add(on_yz, {x0, p.y(), floor_z_G}, LineKind::kToAxis);
   return t;
 }
 

@@ -176,7 +176,7 @@ void TipMarkers::draw_lines(const DrawContext& ctx, const TipLines& lines) {
   glUniform1f(uniform(p, "u_dash"), static_cast<float>(kDotPeriod));
   glBindVertexArray(line_vao_.get());
   for (int s = 0; s < lines.count; ++s) {
-    const bool surface = lines.segments[static_cast<std::size_t>(s)].kind == LineKind::to_surface;
+    const bool surface = lines.segments[static_cast<std::size_t>(s)].kind == LineKind::kToSurface;
     glUniform3fv(uniform(p, "u_colour"), 1, surface ? kSurfaceLine : kAxisLine);
     glDrawArrays(GL_LINES, 2 * s, 2);
   }

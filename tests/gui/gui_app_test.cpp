@@ -150,7 +150,7 @@ TEST(GuiApp, PushingTheDeviceDownTouchesAndDentsTheDisplayedSurface) {
   EXPECT_TRUE(eventually([&] { return app.scene().tip.in_contact && dented(); }, [&] { h.frame(app); }))
       << "tip at " << app.scene().tip.p_ST.transpose() << ", force " << app.scene().tip.f_T_S.transpose();
   EXPECT_GT(app.scene().tip.f_T_S.z(), 0.0) << "pressed in: repulsive";
-  EXPECT_GT(app.plots().fz.size(), 0u);
+  EXPECT_GT(app.plots().fz_nN.size(), 0u);
 }
 
 TEST(GuiApp, AFrameDrawsTheViewBesideThePanels) {

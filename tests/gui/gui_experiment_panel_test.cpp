@@ -92,7 +92,7 @@ TEST(GuiExperimentPanel, ARunShowsItsSummaryAndItsFigure) {
   viewer::RgbaImage img;
   ASSERT_TRUE(eventually([&] { return over(app); }, [&] { img = h.frame(app); }));
   for (int i = 0; i < 3; ++i) img = h.frame(app);  // the column scrolls to the results, then draws them
-  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::finished);
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::kFinished);
   EXPECT_TRUE(app.error().empty()) << app.error();
   EXPECT_NE(app.experiment_status().find(out.string()), std::string::npos) << app.experiment_status();
   // The PNG went into a GL texture of its size ...
@@ -128,7 +128,7 @@ TEST(GuiExperimentPanel, AFailedRunIsTheGuisErrorAndTheSessionKeepsRunning) {
   ASSERT_TRUE(app.run_experiment("broken", "/nonexistent/paper.toml", "/tmp/unused"));
   ASSERT_TRUE(eventually([&] { return over(app); }, [&] { h.frame(app); }));
   h.frame(app);
-  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::failed);
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::kFailed);
   EXPECT_NE(app.error().find("/nonexistent/paper.toml"), std::string::npos) << app.error();
   EXPECT_EQ(app.stack(), running);
   EXPECT_EQ(app.figure_texture(), 0u);
@@ -157,7 +157,7 @@ TEST(GuiExperimentPanel, CancelEndsTheRunAndSaysSo) {
   EXPECT_NE(app.error().find("endless is still running"), std::string::npos) << app.error();
   app.cancel_experiment();
   ASSERT_TRUE(eventually([&] { return over(app); }, [&] { h.frame(app); }));
-  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::cancelled);
+  EXPECT_EQ(app.experiment_runner().state(), GuiExperimentRunner::State::kCancelled);
   EXPECT_NE(app.experiment_status().find("endless cancelled at 25 %"), std::string::npos) << app.experiment_status();
   EXPECT_FALSE(app.experiment_runner().outcome().has_value());
 }
@@ -198,10 +198,10 @@ struct Gui {
   GuiExperimentRunner::State finish() {
     const bool ended = eventually([&] { return !app.experiment_runner().running(); }, [&] { h.frame(app); }, kRunGuard);
     h.frame(app);
-    return ended ? app.experiment_runner().state() : GuiExperimentRunner::State::running;
+    return ended ? app.experiment_runner().state() : GuiExperimentRunner::State::kRunning;
   }
   GuiExperimentRunner::State run(const std::string& name, const fs::path& config, const fs::path& out) {
-    if (!app.run_experiment(name, config.string(), out.string())) return GuiExperimentRunner::State::idle;
+    if (!app.run_experiment(name, config.string(), out.string())) return GuiExperimentRunner::State::kIdle;
     return finish();
   }
 };
@@ -222,7 +222,7 @@ TEST(GuiRunners, TouchZFromThePanelEqualsTheHeadlessRunAndReplaysInTheView) {
   runtime::TeleopStack* live = app.stack();
   ASSERT_NE(live, nullptr) << app.error();
   const std::uint64_t ticks_before = live->session().ticks();
-  ASSERT_EQ(gui.run("touch-z", config, out), GuiExperimentRunner::State::finished) << app.error();
+  ASSERT_EQ(gui.run("touch-z", config, out), GuiExperimentRunner::State::kFinished) << app.error();
   EXPECT_TRUE(app.error().empty()) << app.error();
   EXPECT_EQ(app.stack(), live) << "the GUI's session is left alone by a run";
   EXPECT_GT(live->session().ticks(), ticks_before) << "and kept ticking beside it";
@@ -290,9 +290,9 @@ TEST(GuiRunners, TouchZFromThePanelEqualsTheHeadlessRunAndReplaysInTheView) {
   // of the retract, never more than the run's pull-off; how close to it the
   // frame nearest the jump-off comes depends on the frame rate (a frame every
   // 0.3 s under the sanitizers lands up to ~30 nN short).
-  const double plot_min = app.plots().fz.range().first;  // [nN]
-  EXPECT_LT(plot_min, -1.0) << "the attraction in the live plot [nN]";
-  EXPECT_GE(plot_min, 1e9 * pull_off.value - 1e-6) << "the live plot [nN] beyond the run's pull-off";
+  const double plot_min_nN = app.plots().fz_nN.range().first;
+  EXPECT_LT(plot_min_nN, -1.0) << "the attraction in the live plot [nN]";
+  EXPECT_GE(plot_min_nN, 1e9 * pull_off.value - 1e-6) << "the live plot [nN] beyond the run's pull-off";
   fs::remove_all(out);
   fs::remove(config);
 }
@@ -306,7 +306,7 @@ TEST(GuiRunners, TouchXyFromThePanelEqualsTheHeadlessRunAndReplaysFromItsStart) 
   }
   const fs::path out = ::telenano::test::temp_path("gui-touch-xy");
   Gui gui;
-  ASSERT_EQ(gui.run("touch-xy", config, out), GuiExperimentRunner::State::finished) << gui.app.error();
+  ASSERT_EQ(gui.run("touch-xy", config, out), GuiExperimentRunner::State::kFinished) << gui.app.error();
   const experiment::TouchXyResult headless = experiment::run_touch_xy(experiment::load_config(config), {});
   const experiment::RunOutcome& o = *gui.app.experiment_runner().outcome();
   EXPECT_EQ(quantity(o, "Fx min").value, headless.fx_min_N);
@@ -331,11 +331,11 @@ TEST(GuiRunners, ABadConfigOrFolderIsTheGuisErrorAndTheSessionKeepsRunning) {
   runtime::TeleopStack* live = app.stack();
   ASSERT_NE(live, nullptr) << app.error();
   EXPECT_EQ(gui.run("touch-z", "/nonexistent/paper.toml", ::telenano::test::temp_path("gui-unused")),
-            GuiExperimentRunner::State::failed);
+            GuiExperimentRunner::State::kFailed);
   EXPECT_NE(app.error().find("/nonexistent/paper.toml"), std::string::npos) << app.error();
   EXPECT_NE(app.error().find("experiment touch-z"), std::string::npos) << app.error();
   app.clear_error();
-  EXPECT_EQ(gui.run("touch-z", "", "/proc/telenano-no-such-folder"), GuiExperimentRunner::State::failed);  // not creatable
+  EXPECT_EQ(gui.run("touch-z", "", "/proc/telenano-no-such-folder"), GuiExperimentRunner::State::kFailed);  // not creatable
   EXPECT_NE(app.error().find("/proc/telenano-no-such-folder"), std::string::npos) << app.error();
   EXPECT_EQ(app.stack(), live);
   const std::uint64_t ticks = live->session().ticks();
@@ -352,7 +352,7 @@ TEST(GuiRunners, ACancelledTouchZLeavesAReadableSessionFile) {
   ASSERT_TRUE(gui.app.run_experiment("touch-z", config.string(), out.string())) << gui.app.error();
   // Cancelled at once: the run stops at its first progress report, after its first tick.
   gui.app.cancel_experiment();
-  ASSERT_EQ(gui.finish(), GuiExperimentRunner::State::cancelled);
+  ASSERT_EQ(gui.finish(), GuiExperimentRunner::State::kCancelled);
   EXPECT_TRUE(gui.app.error().empty()) << gui.app.error();
   EXPECT_NE(gui.app.experiment_status().find("touch-z cancelled"), std::string::npos) << gui.app.experiment_status();
   // The recorder was let go and closed: what it holds reads back, a tick of the 2201.
@@ -369,7 +369,7 @@ TEST(GuiRunners, DeformSequenceRendersBesideTheGuisFramesWithTheHeadlessNumbers)
   Gui gui;
   GuiApp& app = gui.app;
   // The run draws its stills' overlay with ImGui on its thread while the GUI draws its frames.
-  ASSERT_EQ(gui.run("deform-sequence", "", out), GuiExperimentRunner::State::finished) << app.error();
+  ASSERT_EQ(gui.run("deform-sequence", "", out), GuiExperimentRunner::State::kFinished) << app.error();
   const experiment::RunOutcome& o = *app.experiment_runner().outcome();
   const experiment::DeformSequenceResult headless =
       experiment::run_deform_sequence(experiment::paper_config(), {}, {}, false);

@@ -30,7 +30,7 @@ experiment::RunOutcome endless(const std::function<void(double)>& progress) {
 }
 
 void wait_over(GuiExperimentRunner& r) {
-  ASSERT_TRUE(eventually([&] { return r.poll() != GuiExperimentRunner::State::running; }, [] {}));
+  ASSERT_TRUE(eventually([&] { return r.poll() != GuiExperimentRunner::State::kRunning; }, [] {}));
 }
 
 TEST(GuiExperiment, QuantitiesShowWithAnSiPrefix) {
@@ -45,7 +45,7 @@ TEST(GuiExperiment, QuantitiesShowWithAnSiPrefix) {
 
 TEST(GuiExperimentRunner, RunsOnItsThreadAndGivesTheOutcome) {
   GuiExperimentRunner r;
-  EXPECT_EQ(r.poll(), GuiExperimentRunner::State::idle);
+  EXPECT_EQ(r.poll(), GuiExperimentRunner::State::kIdle);
   std::thread::id ran_on;
   ASSERT_TRUE(r.start(stand_in([&](const std::filesystem::path& config, const std::filesystem::path& out,
                                    const std::function<void(double)>& progress, const std::atomic<bool>&) {
@@ -58,7 +58,7 @@ TEST(GuiExperimentRunner, RunsOnItsThreadAndGivesTheOutcome) {
                       }),
                       "my.toml", "/tmp/out"));
   wait_over(r);
-  ASSERT_EQ(r.state(), GuiExperimentRunner::State::finished);
+  ASSERT_EQ(r.state(), GuiExperimentRunner::State::kFinished);
   EXPECT_NE(ran_on, std::this_thread::get_id());
   EXPECT_EQ(r.progress(), 0.5);
   ASSERT_TRUE(r.outcome().has_value());
@@ -78,7 +78,7 @@ TEST(GuiExperimentRunner, CancelStopsTheRunAtItsNextProgressReport) {
   EXPECT_TRUE(r.running());
   r.cancel();
   wait_over(r);
-  EXPECT_EQ(r.state(), GuiExperimentRunner::State::cancelled);
+  EXPECT_EQ(r.state(), GuiExperimentRunner::State::kCancelled);
   EXPECT_FALSE(r.outcome().has_value());
   EXPECT_TRUE(r.start(e, "", "/tmp/out")) << "a new run after the cancelled one";
   r.cancel();
@@ -93,7 +93,7 @@ TEST(GuiExperimentRunner, AnErrorNamesTheExperimentAndTheCause) {
                       }),
                       "/nonexistent/paper.toml", "/tmp/out"));
   wait_over(r);
-  EXPECT_EQ(r.state(), GuiExperimentRunner::State::failed);
+  EXPECT_EQ(r.state(), GuiExperimentRunner::State::kFailed);
   EXPECT_NE(r.error().find("experiment stand-in"), std::string::npos) << r.error();
   EXPECT_NE(r.error().find("/nonexistent/paper.toml"), std::string::npos) << r.error();
 }

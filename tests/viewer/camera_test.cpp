@@ -18,7 +18,7 @@ DisplayFrame frame(double xreal, double yreal) {
 TEST(Camera, TheTargetIsAtTheViewportCentre) {
   OrbitCamera c;
   c.target = {0.1, -0.2, 0.05};
-  const ViewTransform v = make_view_transform(c, ViewMode::surface_3d, frame(1e-6, 1e-6), 800, 600);
+  const ViewTransform v = make_view_transform(c, ViewMode::kSurface3d, frame(1e-6, 1e-6), 800, 600);
   const ScreenPoint s = v.project(c.target);
   ASSERT_TRUE(s.in_front);
   EXPECT_NEAR(s.x, 400.0, 1e-9);
@@ -33,12 +33,12 @@ TEST(Camera, ScreenAxesFollowTheOrbit) {
   OrbitCamera c;
   c.yaw = 0.0;
   c.pitch = 0.3;
-  const ViewTransform v = make_view_transform(c, ViewMode::surface_3d, frame(1e-6, 1e-6), 800, 600);
+  const ViewTransform v = make_view_transform(c, ViewMode::kSurface3d, frame(1e-6, 1e-6), 800, 600);
   // From the front (yaw 0): +x to the right, +z upward on screen.
   EXPECT_GT(v.project({0.2, 0.0, 0.0}).x, 400.0);
   EXPECT_LT(v.project({0.0, 0.0, 0.2}).y, 300.0);
   c.yaw = 3.14159265358979 / 2.0;  // from +x: +y to the right
-  const ViewTransform w = make_view_transform(c, ViewMode::surface_3d, frame(1e-6, 1e-6), 800, 600);
+  const ViewTransform w = make_view_transform(c, ViewMode::kSurface3d, frame(1e-6, 1e-6), 800, 600);
   EXPECT_GT(w.project({0.0, 0.2, 0.0}).x, 400.0);
 }
 
@@ -48,7 +48,7 @@ TEST(Camera, TwoDViewPutsTheScanInItsImageBox) {
   EXPECT_NEAR(box.width() / box.height(), 2.0, 1e-9);  // the scan's aspect
   EXPECT_GT(box.x0, 0.0);
   EXPECT_LT(box.x1, 1000.0);
-  const ViewTransform v = make_view_transform(OrbitCamera{}, ViewMode::image_2d, f, 1000, 700);
+  const ViewTransform v = make_view_transform(OrbitCamera{}, ViewMode::kImage2d, f, 1000, 700);
   const ScreenPoint bl = v.project({-f.half_x(), -f.half_y(), 0.0});  // S origin: bottom-left
   const ScreenPoint tr = v.project({f.half_x(), f.half_y(), 0.3});    // heights do not move the 2-D image
   EXPECT_NEAR(bl.x, box.x0, 1e-9);
@@ -62,11 +62,11 @@ TEST(Camera, ZoomAndPanMoveTheTwoDImage) {
   OrbitCamera c;
   c.zoom(2.0);
   const PixelBox box = image_box_2d(f, 800, 800);
-  const ViewTransform v = make_view_transform(c, ViewMode::image_2d, f, 800, 800);
+  const ViewTransform v = make_view_transform(c, ViewMode::kImage2d, f, 800, 800);
   const double w = v.project({0.5, 0.0, 0.0}).x - v.project({-0.5, 0.0, 0.0}).x;
   EXPECT_NEAR(w, 2.0 * box.width(), 1e-9);
-  c.pan(0.1, 0.0, ViewMode::image_2d);
-  const ViewTransform p = make_view_transform(c, ViewMode::image_2d, f, 800, 800);
+  c.pan(0.1, 0.0, ViewMode::kImage2d);
+  const ViewTransform p = make_view_transform(c, ViewMode::kImage2d, f, 800, 800);
   EXPECT_GT(p.project({0.0, 0.0, 0.0}).x, v.project({0.0, 0.0, 0.0}).x);  // dragged right
 }
 

@@ -10,7 +10,7 @@ namespace {
 
 TEST(FrameBench, TimesEveryFrameAndItsUpload) {
   TELENANO_REQUIRE_GL();
-  for (SurfaceMesh mesh : {SurfaceMesh::lod_grid, SurfaceMesh::full_mesh}) {
+  for (SurfaceMesh mesh : {SurfaceMesh::kLodGrid, SurfaceMesh::kFullMesh}) {
     FrameBenchParams p;
     p.scan_pixels = 64;
     p.mesh = mesh;

@@ -53,7 +53,7 @@ TEST(Lod, AWindowIsCoveredByCellsStartingOnAMultipleOfTheStep) {
 TEST(Lod, TheDefaultCameraSeesTheWholeScanAndAZoomedOneAPart) {
   const DisplayFrame f = square();
   OrbitCamera c;
-  const ViewTransform v = make_view_transform(c, ViewMode::surface_3d, f, 1024, 768);
+  const ViewTransform v = make_view_transform(c, ViewMode::kSurface3d, f, 1024, 768);
   const TexWindow all = visible_window(v, f, -0.2, 0.2);
   EXPECT_DOUBLE_EQ(all.u0, 0.0);
   EXPECT_DOUBLE_EQ(all.u1, 1.0);
@@ -62,7 +62,7 @@ TEST(Lod, TheDefaultCameraSeesTheWholeScanAndAZoomedOneAPart) {
   c.pitch = 1.5;  // nearly straight down
   c.distance = 0.3;
   c.target = {0.2, 0.1, 0.0};
-  const ViewTransform z = make_view_transform(c, ViewMode::surface_3d, f, 1024, 768);
+  const ViewTransform z = make_view_transform(c, ViewMode::kSurface3d, f, 1024, 768);
   const TexWindow part = visible_window(z, f, -0.02, 0.02);
   ASSERT_FALSE(part.empty());
   EXPECT_LT(part.u1 - part.u0, 0.4);
@@ -72,7 +72,7 @@ TEST(Lod, TheDefaultCameraSeesTheWholeScanAndAZoomedOneAPart) {
   EXPECT_GT(0.6, part.v0);
   EXPECT_LT(0.6, part.v1);
   c.target = {5.0, 0.0, 0.0};  // looking at empty space beside the scan
-  EXPECT_TRUE(visible_window(make_view_transform(c, ViewMode::surface_3d, f, 1024, 768), f, -0.02, 0.02).empty());
+  EXPECT_TRUE(visible_window(make_view_transform(c, ViewMode::kSurface3d, f, 1024, 768), f, -0.02, 0.02).empty());
 }
 
 }  // namespace

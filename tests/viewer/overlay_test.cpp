@@ -35,10 +35,10 @@ TEST(Overlay, TheColourBarShowsThePaletteFromBottomToTop) {
   r.set_surface(slope());
   OverlayContext o;
   Scene s;
-  s.view = ViewMode::image_2d;
+  s.view = ViewMode::kImage2d;
   s.tip.show = false;
   const int w = 800, h = 600;
-  for (Palette p : {Palette::gray, Palette::viridis}) {
+  for (Palette p : {Palette::kGray, Palette::kViridis}) {
     s.palette = p;
     const RgbaImage img = frame_with_overlay(r, o, s, w, h);
     // The bar spans x in [0.87, 0.895] w, y from 0.80 h (t = 0) up to 0.12 h (t = 1).

@@ -12,24 +12,24 @@ namespace {
 
 TEST(Palette, GrayIsTheLinearGrayLevel) {
   for (std::size_t i = 0; i < kPaletteSize; ++i) {
-    const Rgb8 c = palette_table(Palette::gray)[i];
+    const Rgb8 c = palette_table(Palette::kGray)[i];
     EXPECT_EQ(c.r, i);
     EXPECT_EQ(c.g, i);
     EXPECT_EQ(c.b, i);
   }
-  EXPECT_EQ(palette_colour(Palette::gray, 0.5), (Rgb8{128, 128, 128}));  // round(127.5)
-  EXPECT_EQ(palette_colour(Palette::gray, -3.0), (Rgb8{0, 0, 0}));      // clamped
-  EXPECT_EQ(palette_colour(Palette::gray, 7.0), (Rgb8{255, 255, 255}));
-  EXPECT_EQ(palette_colour(Palette::gray, std::nan("")), (Rgb8{0, 0, 0}));
+  EXPECT_EQ(palette_colour(Palette::kGray, 0.5), (Rgb8{128, 128, 128}));  // round(127.5)
+  EXPECT_EQ(palette_colour(Palette::kGray, -3.0), (Rgb8{0, 0, 0}));      // clamped
+  EXPECT_EQ(palette_colour(Palette::kGray, 7.0), (Rgb8{255, 255, 255}));
+  EXPECT_EQ(palette_colour(Palette::kGray, std::nan("")), (Rgb8{0, 0, 0}));
 }
 
 TEST(Palette, ViridisEndsAtItsPublishedColours) {
-  EXPECT_EQ(palette_table(Palette::viridis).front(), (Rgb8{0x44, 0x01, 0x54}));
-  EXPECT_EQ(palette_table(Palette::viridis).back(), (Rgb8{0xfd, 0xe7, 0x25}));
+  EXPECT_EQ(palette_table(Palette::kViridis).front(), (Rgb8{0x44, 0x01, 0x54}));
+  EXPECT_EQ(palette_table(Palette::kViridis).back(), (Rgb8{0xfd, 0xe7, 0x25}));
 }
 
 TEST(Palette, GoldAndAfmhotRiseFromDarkToWhite) {
-  for (Palette p : {Palette::gold, Palette::afmhot}) {
+  for (Palette p : {Palette::kGold, Palette::kAfmhot}) {
     const PaletteTable& t = palette_table(p);
     EXPECT_EQ(t.back(), (Rgb8{255, 255, 255})) << palette_name(p);
     int previous = -1;
@@ -45,7 +45,7 @@ TEST(Palette, GoldAndAfmhotRiseFromDarkToWhite) {
 
 TEST(Palette, NamesRoundTripAndUnknownNamesAreRejected) {
   for (Palette p : all_palettes()) EXPECT_EQ(palette_by_name(palette_name(p)), p);
-  EXPECT_EQ(palette_by_name("grey"), Palette::gray);
+  EXPECT_EQ(palette_by_name("grey"), Palette::kGray);
   try {
     palette_by_name("rainbow");
     FAIL() << "accepted an unknown palette";

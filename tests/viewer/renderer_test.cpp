@@ -47,7 +47,7 @@ bool is_yellow(Rgb8 c) { return c.r > 140 && c.g > 100 && c.b < 70; }
 // The tip 40 % of the relief above the highest point, the scene seen from the side.
 Scene side_scene(const Renderer& r) {
   Scene s;
-  s.palette = Palette::gray;
+  s.palette = Palette::kGray;
   s.camera.yaw = 0.0;
   s.camera.pitch = 0.0;
   s.tip.p_ST = {0.75e-6, 0.5e-6, r.info().z_hi + 0.4 * (r.info().z_hi - r.info().z_lo)};
@@ -138,8 +138,8 @@ TEST(Renderer, TheTwoDViewIsTheGrayLevelImageOfTheData) {
   const surface::HeightMap m = test_map(24, 16);
   f.renderer.set_surface(m);
   Scene s;
-  s.view = ViewMode::image_2d;
-  s.palette = Palette::gray;
+  s.view = ViewMode::kImage2d;
+  s.palette = Palette::kGray;
   s.tip.show = false;
   const RgbaImage img = f.draw(s);
   for (std::size_t r = 0; r < m.yres; ++r) {
@@ -163,8 +163,8 @@ TEST(Renderer, APatchUploadChangesOnlyThePatch) {
   surface::HeightMap m = test_map(24, 16);
   f.renderer.set_surface(m);
   Scene s;
-  s.view = ViewMode::image_2d;
-  s.palette = Palette::gray;
+  s.view = ViewMode::kImage2d;
+  s.palette = Palette::kGray;
   s.tip.show = false;
   const RgbaImage before = f.draw(s);
   const std::vector<float> level0_before = f.renderer.download_level(0);
@@ -222,11 +222,11 @@ TEST(Renderer, AThreeDPatchUploadChangesOnlyThePatchsNeighbourhood) {
   // At true scale (exaggeration 1) the 10 nm relief on 1.5 um is flat: no
   // steep face is seen edge-on, where a fragment would read a coarse mip
   // level whose texels reach across the patch.
-  Frame f(w, h, RendererOptions{SurfaceMesh::lod_grid, kDefaultMaxCells, 1.0});
+  Frame f(w, h, RendererOptions{SurfaceMesh::kLodGrid, kDefaultMaxCells, 1.0});
   surface::HeightMap m = test_map(48, 32);  // one vertex per scan pixel, mip level 0
   f.renderer.set_surface(m);
   Scene s;
-  s.palette = Palette::gray;
+  s.palette = Palette::kGray;
   s.tip.show = false;
   // From high above, magnified: every fragment reads mip level 0, so only
   // the patch's own texels (and the normals one pixel around) matter.
@@ -279,18 +279,18 @@ TEST(Renderer, BadSurfacesAreRejectedAndMismatchedPatchesIgnored) {
   r.set_surface(test_map(16, 16));
   EXPECT_FALSE(r.update_patch(test_map(8, 8), {0, 0, 2, 2}));
   EXPECT_FALSE(r.update_patch(test_map(16, 16), {}));
-  EXPECT_THROW(Renderer(RendererOptions{SurfaceMesh::lod_grid, 0, 0.0}), InvalidParameter);
+  EXPECT_THROW(Renderer(RendererOptions{SurfaceMesh::kLodGrid, 0, 0.0}), InvalidParameter);
 }
 
 TEST(Renderer, TheFullMeshBaselineDrawsTheSameSurface) {
   TELENANO_REQUIRE_GL();
   const int w = 320, h = 240;
-  Frame grid(w, h), full(w, h, RendererOptions{SurfaceMesh::full_mesh, kDefaultMaxCells, 0.0});
+  Frame grid(w, h), full(w, h, RendererOptions{SurfaceMesh::kFullMesh, kDefaultMaxCells, 0.0});
   const surface::HeightMap m = test_map(40, 30);
   grid.renderer.set_surface(m);
   full.renderer.set_surface(m);
   Scene s;
-  s.palette = Palette::gray;
+  s.palette = Palette::kGray;
   s.tip.show = false;
   const RgbaImage a = grid.draw(s), b = full.draw(s);
   // Both cover the same screen area (background elsewhere).

@@ -29,12 +29,12 @@ TEST(SurfaceSource, LoadsSyntheticSurfacesAndLevelsThem) {
   const surface::HeightMap m = load_display_surface("synthetic:steps,xres=64,yres=32");
   EXPECT_EQ(m.xres, 64u);
   EXPECT_EQ(m.yres, 32u);
-  const surface::HeightMap p = load_display_surface("synthetic:steps,xres=64,yres=32", -1, Levelling::plane);
+  const surface::HeightMap p = load_display_surface("synthetic:steps,xres=64,yres=32", -1, Levelling::kPlane);
   double mean = 0.0;
   for (double v : p.data) mean += v;
   EXPECT_NEAR(mean / static_cast<double>(p.data.size()), 0.0, 1e-18);  // plane levelling leaves zero mean
-  EXPECT_EQ(levelling_by_name("lines"), Levelling::lines);
-  EXPECT_EQ(levelling_name(Levelling::plane), "plane");
+  EXPECT_EQ(levelling_by_name("lines"), Levelling::kLines);
+  EXPECT_EQ(levelling_name(Levelling::kPlane), "plane");
   EXPECT_THROW(levelling_by_name("sphere"), InvalidParameter);
 }
 
@@ -60,7 +60,7 @@ TEST(SurfaceSource, ReportsTheSamplesTheReaderReplaced) {
   const auto file = temp("holes.gsf");
   surface::write_gsf_file(file, m);
   std::size_t replaced = 0;
-  const surface::HeightMap got = load_display_surface(file.string(), -1, Levelling::none, &replaced);
+  const surface::HeightMap got = load_display_surface(file.string(), -1, Levelling::kNone, &replaced);
   EXPECT_EQ(replaced, 1u);
   EXPECT_TRUE(std::isfinite(got.data[9]));
   std::filesystem::remove(file);

@@ -16,7 +16,7 @@ TEST(TipGlyphs, ConeLengthGrowsWithTheForce) {
   EXPECT_DOUBLE_EQ(cone_length(linear, 1e-6), kConeMaxLength);  // clamped at full scale
   EXPECT_DOUBLE_EQ(cone_length(linear, std::nan("")), 0.0);
 
-  ForceGlyph log{ForceScale::log, 100e-9, 10e-12};
+  ForceGlyph log{ForceScale::kLog, 100e-9, 10e-12};
   EXPECT_DOUBLE_EQ(cone_length(log, 10e-12), kConeMinLength);
   EXPECT_DOUBLE_EQ(cone_length(log, 100e-9), kConeMaxLength);
   // 1 nN is half-way in decades between 10 pN and 100 nN.
@@ -53,7 +53,7 @@ TEST(TipGlyphs, LinesReachTheSurfaceAndTheAxes) {
   const Vec3 ball{0.1, 0.05, 0.3};
   const TipLines t = tip_lines(f, ball, 0.1, -0.2);
   ASSERT_EQ(t.count, 6);
-  EXPECT_EQ(t.segments[0].kind, LineKind::to_surface);
+  EXPECT_EQ(t.segments[0].kind, LineKind::kToSurface);
   EXPECT_EQ(t.segments[0].b_G, (Vec3{0.1, 0.05, 0.1}));
   bool x_axis = false, y_axis = false, z_axis = false;
   for (int i = 1; i < t.count; ++i) {

@@ -34,7 +34,7 @@ std::string format_quantity(const experiment::Quantity& q);
 // a run still going and joins it.
 class GuiExperimentRunner {
  public:
-  enum class State { idle, running, finished, failed, cancelled };
+  enum class State { kIdle, kRunning, kFinished, kFailed, kCancelled };
 
   GuiExperimentRunner() = default;
   ~GuiExperimentRunner();
@@ -50,7 +50,7 @@ class GuiExperimentRunner {
   State poll();
 
   State state() const noexcept { return state_; }
-  bool running() const noexcept { return state_ == State::running; }
+  bool running() const noexcept { return state_ == State::kRunning; }
   double progress() const noexcept { return progress_.load(std::memory_order_relaxed); }  // [0, 1]
   const std::string& name() const noexcept { return name_; }  // of the last run started
   // The last finished run's outcome (finished only).
@@ -63,7 +63,7 @@ class GuiExperimentRunner {
   std::atomic<double> progress_{0.0};
   std::atomic<bool> cancel_{false};
   std::atomic<bool> done_{false};  // set by the thread last (release): its results below are complete
-  State state_ = State::idle;
+  State state_ = State::kIdle;
   std::string name_;
   // Written by the thread before done_, read by the GUI thread after it.
   std::optional<experiment::RunOutcome> result_;

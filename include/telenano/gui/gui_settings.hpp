@@ -14,7 +14,7 @@ namespace telenano::gui {
 
 struct GuiSettings {
   runtime::StackConfig stack;              // surface spec, device, scaling, session rate, AFM
-  viewer::Levelling levelling = viewer::Levelling::none;  // applied to the scan before the slave touches it
+  viewer::Levelling levelling = viewer::Levelling::kNone;  // applied to the scan before the slave touches it
   std::string tip_material = "Si";         // physics materials table: elastic constants of the tip
   std::string sample_material = "Si";      // ... and of the sample
   double servo_bandwidth_ratio = 2.0;      // stage servo closed loop / axis resonance [-], > 0

@@ -13,8 +13,8 @@
 namespace telenano::viewer {
 
 enum class ViewMode {
-  surface_3d,  // lit, colour-mapped 3-D surface seen by the orbit camera
-  image_2d,    // the gray-level (or colour) image seen from straight above
+  kSurface3d,  // lit, colour-mapped 3-D surface seen by the orbit camera
+  kImage2d,    // the gray-level (or colour) image seen from straight above
 };
 
 inline constexpr double kDefaultDistance = 3.3;  // camera distance that frames the whole scan [G units]
@@ -53,7 +53,7 @@ struct PixelBox {
 };
 
 struct ViewTransform {
-  ViewMode mode = ViewMode::surface_3d;
+  ViewMode mode = ViewMode::kSurface3d;
   int width = 1, height = 1;       // viewport [px]
   Eigen::Matrix4d view;            // G -> eye
   Eigen::Matrix4d projection;      // eye -> clip

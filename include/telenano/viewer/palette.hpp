@@ -13,10 +13,10 @@
 namespace telenano::viewer {
 
 enum class Palette {
-  gray,     // black to white, linear: gray level = round(255 t)
-  gold,     // black, brown, gold, pale yellow, white (like Gwyddion's "Gold")
-  afmhot,   // black, red, orange, yellow, white (gnuplot's afmhot ramps)
-  viridis,  // perceptually uniform purple-blue-green-yellow
+  kGray,     // black to white, linear: gray level = round(255 t)
+  kGold,     // black, brown, gold, pale yellow, white (like Gwyddion's "Gold")
+  kAfmhot,   // black, red, orange, yellow, white (gnuplot's afmhot ramps)
+  kViridis,  // perceptually uniform purple-blue-green-yellow
 };
 
 struct Rgb8 {

@@ -29,12 +29,12 @@
 namespace telenano::viewer {
 
 enum class SurfaceMesh {
-  lod_grid,   // the fixed-size grid sampling the height texture (the default)
-  full_mesh,  // one triangle pair per scan pixel: the baseline `telenano bench render` compares with
+  kLodGrid,   // the fixed-size grid sampling the height texture (the default)
+  kFullMesh,  // one triangle pair per scan pixel: the baseline `telenano bench render` compares with
 };
 
 struct RendererOptions {
-  SurfaceMesh mesh = SurfaceMesh::lod_grid;
+  SurfaceMesh mesh = SurfaceMesh::kLodGrid;
   int max_cells = kDefaultMaxCells;  // grid cells per side at most, in [1, 2048] [-]
   double exaggeration = 0.0;         // vertical exaggeration, 0 = automatic (display_frame.hpp) [-]
 };

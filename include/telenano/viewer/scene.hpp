@@ -15,12 +15,12 @@
 namespace telenano::viewer {
 
 enum class ForceScale {
-  linear,  // cone length proportional to |F| up to full_scale
-  log,     // cone length proportional to log(|F| / floor) up to full_scale: pN and uN forces both readable
+  kLinear,  // cone length proportional to |F| up to full_scale
+  kLog,     // cone length proportional to log(|F| / floor) up to full_scale: pN and uN forces both readable
 };
 
 struct ForceGlyph {
-  ForceScale scale = ForceScale::linear;
+  ForceScale scale = ForceScale::kLinear;
   double full_scale = 200e-9;  // |F| at which the cone reaches its full length [N] (> floor)
   double floor = 10e-12;       // smaller |F| draws no cone; the log scale starts there [N] (> 0)
 };
@@ -33,8 +33,8 @@ struct TipMarker {
 };
 
 struct Scene {
-  ViewMode view = ViewMode::surface_3d;
-  Palette palette = Palette::gold;
+  ViewMode view = ViewMode::kSurface3d;
+  Palette palette = Palette::kGold;
   OrbitCamera camera;
   TipMarker tip;
   ForceGlyph force;

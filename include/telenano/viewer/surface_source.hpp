@@ -11,9 +11,9 @@
 namespace telenano::viewer {
 
 enum class Levelling {
-  none,   // as stored
-  plane,  // least-squares plane subtracted (Gwyddion's "plane level")
-  lines,  // row medians subtracted (Gwyddion's "align rows")
+  kNone,   // as stored
+  kPlane,  // least-squares plane subtracted (Gwyddion's "plane level")
+  kLines,  // row medians subtracted (Gwyddion's "align rows")
 };
 
 // "none", "plane", "lines"; throws InvalidParameter("--level") otherwise.
@@ -26,7 +26,7 @@ std::string_view levelling_name(Levelling l) noexcept;
 // naming the spec when the map cannot be shown (check_displayable: empty,
 // constant, non-finite). Reports in
 // `non_finite_replaced` how many NaN samples the reader replaced by the mean.
-surface::HeightMap load_display_surface(std::string_view spec, int channel = -1, Levelling levelling = Levelling::none,
+surface::HeightMap load_display_surface(std::string_view spec, int channel = -1, Levelling levelling = Levelling::kNone,
                                         std::size_t* non_finite_replaced = nullptr);
 
 }  // namespace telenano::viewer

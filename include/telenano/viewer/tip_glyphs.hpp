@@ -46,14 +46,14 @@ struct Cone {
 Cone force_cone(const Vec3& ball_G, const Vec3& f_T_S, const ForceGlyph& glyph) noexcept;
 
 enum class LineKind {
-  to_surface,  // from the ball straight down (or up) to the surface
-  to_axis,     // towards the axes, parallel to them, reading off x, y and z
+  kToSurface,  // from the ball straight down (or up) to the surface
+  kToAxis,     // towards the axes, parallel to them, reading off x, y and z
 };
 
 struct Segment {
   Vec3 a_G{0.0, 0.0, 0.0};
   Vec3 b_G{0.0, 0.0, 0.0};
-  LineKind kind = LineKind::to_axis;
+  LineKind kind = LineKind::kToAxis;
 };
 
 struct TipLines {
