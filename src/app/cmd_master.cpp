@@ -22,8 +22,8 @@
 #include "parse_values.hpp"
 #include "session_options.hpp"
 #include "stop_signal.hpp"
+#include "telenano/gui/gui_window.hpp"
 #include "telenano/net/master_station.hpp"
-#include "telenano/viewer/gui_window.hpp"
 #include "telenano/viewer/palette.hpp"
 
 namespace telenano::app {
@@ -64,12 +64,12 @@ class LinkLog {
 // The GUI over the running station until its window closes, the session
 // ends, or a signal comes. The station's publisher is off (the GUI reads the
 // session's snapshots).
-viewer::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& station, const std::string& where) {
+gui::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& station, const std::string& where) {
   MasterGuiSession view(station, o.view_surface, where);
-  viewer::GuiSettings gs = viewer::default_gui_settings();
+  gui::GuiSettings gs = gui::default_gui_settings();
   gs.stack = station.params().stack;
   gs.stack.surface = station.station().surface;
-  viewer::GuiWindowOptions w;
+  gui::GuiWindowOptions w;
   const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
   w.width = static_cast<int>(width);
   w.height = static_cast<int>(height);
@@ -83,7 +83,7 @@ viewer::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& 
     log.poll();
     return stop_signalled() || (view.started() && !s.running());
   };
-  return viewer::run_gui_window(gs, w);
+  return gui::run_gui_window(gs, w);
 }
 
 void run_master(const MasterOptions& o) {
@@ -122,7 +122,7 @@ void run_master(const MasterOptions& o) {
                                         fmt::format("telenano master: slave {} device {} profile {} alpha_p {} alpha_f {}",
                                                     sc.surface, p.stack.device, p.stack.profile.name,
                                                     p.stack.position_scale, p.stack.force_scale));
-  viewer::GuiWindowSummary window;
+  gui::GuiWindowSummary window;
   bool window_closed = false;  // by its user, the session still running
   if (o.gui) {
     window = run_window(o, station, where);

@@ -1,4 +1,4 @@
-#include "telenano/viewer/frame_bench.hpp"
+#include "frame_bench.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@ namespace {
 
 TEST(FrameBench, TimesEveryFrameAndItsUpload) {
   TELENANO_REQUIRE_GL();
-  for (SurfaceMesh mesh : {SurfaceMesh::lod_grid, SurfaceMesh::full_mesh}) {
+  for (SurfaceMesh mesh : {SurfaceMesh::kLodGrid, SurfaceMesh::kFullMesh}) {
     FrameBenchParams p;
     p.scan_pixels = 64;
     p.mesh = mesh;
