@@ -92,7 +92,8 @@ void on_write_error(png_structp png, png_const_charp msg) {
 }
 void on_flush(png_structp) {}
 
-bool png_write(PngOutput* o, png_uint_32 w, png_uint_32 h, png_bytep* rows) {
+bool png_write(PngOutput* o, png_uint_32 w, png_uint_32 h, PngLayout layout, png_bytep* rows) {
+  const bool rgb = layout == PngLayout::kRgbFromRgba8;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, o, on_write_error, on_warning);
   if (png == nullptr) return false;
   png_infop info = png_create_info_struct(png);
@@ -101,9 +102,10 @@ bool png_write(PngOutput* o, png_uint_32 w, png_uint_32 h, png_bytep* rows) {
     return false;
   }
   png_set_write_fn(png, o, on_write, on_flush);
-  png_set_IHDR(png, info, w, h, 16, PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+  png_set_IHDR(png, info, w, h, rgb ? 8 : 16, rgb ? PNG_COLOR_TYPE_RGB : PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
+  if (rgb) png_set_filler(png, 0, PNG_FILLER_AFTER);  // on writing: strips the 4th byte of each pixel
   png_write_image(png, rows);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
@@ -188,11 +190,21 @@ std::vector<std::byte> write_png16(const HeightMap& map, double& zmin, double& z
   std::vector<png_bytep> rows(map.yres);
   for (std::size_t r = 0; r < map.yres; ++r) rows[r] = pixels.data() + r * map.xres * 2;
   std::vector<std::byte> out;
-  PngOutput o{&out, {}};
-  if (!png_write(&o, static_cast<png_uint_32>(map.xres), static_cast<png_uint_32>(map.yres), rows.data())) {
-    throw InvalidParameter("png", o.error, "libpng could not encode the image");
+  std::string error;
+  if (!encode_png(static_cast<std::uint32_t>(map.xres), static_cast<std::uint32_t>(map.yres), PngLayout::kGray16,
+                  rows.data(), out, error)) {
+    throw InvalidParameter("png", error, "libpng could not encode the image");
   }
   return out;
+}
+
+bool encode_png(std::uint32_t width, std::uint32_t height, PngLayout layout, std::uint8_t* const* rows,
+                std::vector<std::byte>& out, std::string& error) {
+  PngOutput o{&out, {}};
+  // libpng's API is not const-correct; it only reads the rows.
+  if (png_write(&o, width, height, layout, const_cast<png_bytep*>(rows))) return true;
+  error = o.error;
+  return false;
 }
 
 }  // namespace telenano::surface

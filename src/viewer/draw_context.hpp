@@ -27,4 +27,31 @@ struct DrawContext {
 // skipped, as GL does for location -1).
 inline GLint uniform(GLuint program, const char* name) { return glGetUniformLocation(program, name); }
 
+// The scan's heights on texture unit 0 through `sampler`, for the bound program's u_height.
+inline void bind_heights(GLuint program, const DrawContext& ctx, GLuint sampler) {
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, ctx.height_texture);
+  glBindSampler(0, sampler);
+  glUniform1i(uniform(program, "u_height"), 0);
+}
+
+// The palette on texture unit 1 (its own filtering), for u_palette, and the
+// heights at its ends, u_range.
+inline void bind_palette(GLuint program, const DrawContext& ctx) {
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_1D, ctx.palette_texture);
+  glBindSampler(1, 0);
+  glUniform1i(uniform(program, "u_palette"), 1);
+  glUniform2f(uniform(program, "u_range"), ctx.range_lo, ctx.range_hi);
+}
+
+// What the lit surfaces' programs (grid, full mesh) share: the vertical
+// scale, the matrix, the eye and the light.
+inline void set_lit_surface(GLuint program, const DrawContext& ctx) {
+  glUniform1f(uniform(program, "u_zscale"), static_cast<float>(ctx.frame.z_scale()));
+  glUniformMatrix4fv(uniform(program, "u_mvp"), 1, GL_FALSE, ctx.mvp.data());
+  glUniform3fv(uniform(program, "u_eye"), 1, ctx.eye_G.data());
+  glUniform3fv(uniform(program, "u_light"), 1, ctx.light_G.data());
+}
+
 }  // namespace telenano::viewer

@@ -12,6 +12,21 @@
 
 namespace telenano::viewer {
 
+// x_G, y_G, h = z - z_ref [m], dh/dx_G, dh/dy_G [m per G]: one vertex.
+inline constexpr int kFloatsPerVertex = 5;
+
+// Where the vertices of a pyramid's level 0 sit in G: one per pixel centre.
+struct MeshLayout {
+  int w = 0, h = 0;                 // vertices along x and y [px]
+  double dx_G = 1.0, dy_G = 1.0;    // pixel pitch [G]
+  double half_x = 0.5, half_y = 0.5;  // half extents of the scan [G]
+};
+MeshLayout mesh_layout(const HeightPyramid& pyramid, const DisplayFrame& frame) noexcept;
+
+// Vertices i0 .. i1 - 1 of row j (bottom row 0) into `out`, kFloatsPerVertex
+// floats each; the slopes are central differences, one-sided at the edges.
+void fill_mesh_row(const HeightPyramid& pyramid, const MeshLayout& layout, int j, int i0, int i1, float* out) noexcept;
+
 class FullMesh {
  public:
   FullMesh();  // compiles the program; throws Error
@@ -20,17 +35,15 @@ class FullMesh {
   // Rewrites the vertices of `dirty` (level-0 texels) and their neighbours,
   // whose slopes depend on them.
   void update(const HeightPyramid& pyramid, const TexelRect& dirty) noexcept;
+  // Draws the mesh; returns the number of triangles.
   std::size_t draw(const DrawContext& ctx);
 
  private:
-  void fill_row(const HeightPyramid& pyramid, int j, int i0, int i1, float* out) const noexcept;
-
   gl::Program program_;
   gl::VertexArray vao_;
   gl::Buffer vertices_;
   gl::Buffer indices_;
-  int w_ = 0, h_ = 0;
-  double dx_G_ = 1.0, dy_G_ = 1.0, half_x_ = 0.5, half_y_ = 0.5;
+  MeshLayout layout_;
   GLsizei index_count_ = 0;
   std::vector<float> row_;  // one row of vertices, reused by update()
 };

@@ -21,9 +21,9 @@ const char* error_name(GLenum e) {
   }
 }
 
-GLuint compile(std::string_view name, GLenum stage, const char* source) {
+GLuint compile(std::string_view name, GLenum stage, std::span<const char* const> pieces) {
   const GLuint s = glCreateShader(stage);
-  glShaderSource(s, 1, &source, nullptr);
+  glShaderSource(s, static_cast<GLsizei>(pieces.size()), pieces.data(), nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -37,6 +37,14 @@ GLuint compile(std::string_view name, GLenum stage, const char* source) {
   return s;
 }
 
+// A new object name from glGen*(1, ...), owned.
+template <class Owner, void (*Generate)(GLsizei, GLuint*)>
+Owner generate() {
+  GLuint id = 0;
+  Generate(1, &id);
+  return Owner(id);
+}
+
 }  // namespace
 
 void check(std::string_view where) {
@@ -44,11 +52,11 @@ void check(std::string_view where) {
   if (e != GL_NO_ERROR) throw Error(fmt::format("OpenGL: {}: {}", where, error_name(e)));
 }
 
-GLuint make_program(std::string_view name, const char* vertex, const char* fragment) {
-  const GLuint vs = compile(name, GL_VERTEX_SHADER, vertex);
+GLuint make_program(const ProgramSource& source) {
+  const GLuint vs = compile(source.name, GL_VERTEX_SHADER, source.vertex);
   GLuint fs = 0;
   try {
-    fs = compile(name, GL_FRAGMENT_SHADER, fragment);
+    fs = compile(source.name, GL_FRAGMENT_SHADER, source.fragment);
   } catch (...) {
     glDeleteShader(vs);
     throw;
@@ -65,7 +73,7 @@ GLuint make_program(std::string_view name, const char* vertex, const char* fragm
     char log[2048] = {};
     glGetProgramInfoLog(p, sizeof log, nullptr, log);
     glDeleteProgram(p);
-    throw Error(fmt::format("OpenGL: program '{}' does not link: {}", name, log));
+    throw Error(fmt::format("OpenGL: program '{}' does not link: {}", source.name, log));
   }
   return p;
 }
@@ -93,35 +101,11 @@ void delete_program(GLuint id) { glDeleteProgram(id); }
 void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
 void delete_renderbuffer(GLuint id) { glDeleteRenderbuffers(1, &id); }
 
-Buffer make_buffer() {
-  GLuint id = 0;
-  glGenBuffers(1, &id);
-  return Buffer(id);
-}
-VertexArray make_vertex_array() {
-  GLuint id = 0;
-  glGenVertexArrays(1, &id);
-  return VertexArray(id);
-}
-Texture make_texture() {
-  GLuint id = 0;
-  glGenTextures(1, &id);
-  return Texture(id);
-}
-Sampler make_sampler() {
-  GLuint id = 0;
-  glGenSamplers(1, &id);
-  return Sampler(id);
-}
-Framebuffer make_framebuffer() {
-  GLuint id = 0;
-  glGenFramebuffers(1, &id);
-  return Framebuffer(id);
-}
-Renderbuffer make_renderbuffer() {
-  GLuint id = 0;
-  glGenRenderbuffers(1, &id);
-  return Renderbuffer(id);
-}
+Buffer make_buffer() { return generate<Buffer, glGenBuffers>(); }
+VertexArray make_vertex_array() { return generate<VertexArray, glGenVertexArrays>(); }
+Texture make_texture() { return generate<Texture, glGenTextures>(); }
+Sampler make_sampler() { return generate<Sampler, glGenSamplers>(); }
+Framebuffer make_framebuffer() { return generate<Framebuffer, glGenFramebuffers>(); }
+Renderbuffer make_renderbuffer() { return generate<Renderbuffer, glGenRenderbuffers>(); }
 
 }  // namespace telenano::viewer::gl

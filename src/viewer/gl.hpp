@@ -8,6 +8,7 @@
 #endif
 #include <GL/glcorearb.h>
 
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -19,9 +20,17 @@ namespace telenano::viewer::gl {
 // Setup code only: the call makes the driver finish queued work.
 void check(std::string_view where);
 
-// Compiles and links a program from GLSL sources; throws Error naming
-// `name` with the driver's log when either stage fails.
-GLuint make_program(std::string_view name, const char* vertex, const char* fragment);
+// A program's GLSL: each stage as the pieces glShaderSource joins in order
+// (the first holds the #version line), so that stages share functions.
+struct ProgramSource {
+  std::string_view name;                 // for the driver's messages: "surface grid"
+  std::span<const char* const> vertex;
+  std::span<const char* const> fragment;
+};
+
+// Compiles and links `source`; throws Error naming the program with the
+// driver's log when either stage fails.
+GLuint make_program(const ProgramSource& source);
 
 // The bound read framebuffer's pixels in [0, width) x [0, height) as RGBA8,
 // rows turned top-first (GL's are bottom-first).

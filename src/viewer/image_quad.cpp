@@ -5,9 +5,7 @@
 namespace telenano::viewer {
 
 ImageQuad::ImageQuad()
-    : program_(gl::make_program("image", shaders::kImageVertex, shaders::kImageFragment)),
-      vao_(gl::make_vertex_array()),
-      vertices_(gl::make_buffer()) {
+    : program_(gl::make_program(shaders::kImage)), vao_(gl::make_vertex_array()), vertices_(gl::make_buffer()) {
   const float corners[] = {0.0f, 0.0f, 1.0f, 0.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 1.0f};
   glBindVertexArray(vao_.get());
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
@@ -20,17 +18,11 @@ ImageQuad::ImageQuad()
 void ImageQuad::draw(const DrawContext& ctx, float z_G) {
   const GLuint p = program_.get();
   glUseProgram(p);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, ctx.height_texture);
-  glBindSampler(0, ctx.sampler_pixels);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_1D, ctx.palette_texture);
-  glUniform1i(uniform(p, "u_height"), 0);
-  glUniform1i(uniform(p, "u_palette"), 1);
+  bind_heights(p, ctx, ctx.sampler_pixels);
+  bind_palette(p, ctx);
   glUniform2f(uniform(p, "u_half"), static_cast<float>(ctx.frame.half_x()), static_cast<float>(ctx.frame.half_y()));
   glUniform1f(uniform(p, "u_z"), z_G);
   glUniformMatrix4fv(uniform(p, "u_mvp"), 1, GL_FALSE, ctx.mvp.data());
-  glUniform2f(uniform(p, "u_range"), ctx.range_lo, ctx.range_hi);
   glBindVertexArray(vao_.get());
   glDrawArrays(GL_TRIANGLES, 0, 6);
   glBindVertexArray(0);

@@ -1,8 +1,36 @@
 #include "shader_sources.hpp"
 
 namespace telenano::viewer::shaders {
+namespace {
 
-const char* const kGridVertex = R"(#version 330 core
+constexpr const char* kVersion = "#version 330 core\n";
+
+// The height's colour: the 256-entry palette read at (255 t + 0.5) / 256, so
+// that t = i / 255 lands on entry i exactly.
+constexpr const char* kPaletteColour = R"(
+uniform sampler1D u_palette;          // 256 entries
+uniform vec2 u_range;                 // heights at palette ends [m]
+vec3 palette_colour(float h) {
+  float c = clamp((h - u_range.x) / (u_range.y - u_range.x), 0.0, 1.0);
+  return texture(u_palette, (c * 255.0 + 0.5) / 256.0).rgb;
+}
+)";
+
+// The surface's light: Blinn-Phong, two-sided (ambient 0.32, diffuse 0.68, specular 0.18).
+constexpr const char* kLitSurface = R"(
+uniform vec3 u_eye;                   // [G]
+uniform vec3 u_light;                 // unit vector toward the light
+vec4 lit_surface(vec3 base, vec3 normal, vec3 pos) {
+  vec3 n = normalize(normal);
+  vec3 to_eye = normalize(u_eye - pos);
+  if (dot(n, to_eye) < 0.0) n = -n;   // seen from below: light the side facing the eye
+  float diffuse = max(dot(n, u_light), 0.0);
+  float specular = pow(max(dot(n, normalize(u_light + to_eye)), 0.0), 48.0);
+  return vec4(base * (0.32 + 0.68 * diffuse) + vec3(0.18 * specular), 1.0);
+}
+)";
+
+constexpr const char* kGridVertex = R"(
 layout(location = 0) in vec2 a_cell;  // grid vertex (column, row) [cells]
 uniform sampler2D u_height;           // z - z_ref [m], mip pyramid
 uniform vec2 u_first;                 // pixel-centre coordinates of vertex (0, 0) [scan px]
@@ -35,32 +63,20 @@ void main() {
 }
 )";
 
-const char* const kSurfaceFragment = R"(#version 330 core
+constexpr const char* kGridFragment = R"(
 in vec2 v_uv;
 in vec3 v_pos;
 in vec3 v_normal;
 uniform sampler2D u_height;
-uniform sampler1D u_palette;          // 256 entries
-uniform vec2 u_range;                 // heights at palette ends [m]
-uniform vec3 u_eye;                   // [G]
-uniform vec3 u_light;                 // unit vector toward the light
 out vec4 o_colour;
 void main() {
   // Colour from the texture at this pixel's own footprint (trilinear): detail
   // finer than a grid cell still shows in the colour.
-  float h = texture(u_height, v_uv).r;
-  vec3 n = normalize(v_normal);
-  vec3 to_eye = normalize(u_eye - v_pos);
-  if (dot(n, to_eye) < 0.0) n = -n;   // seen from below: light the side facing the eye
-  float c = clamp((h - u_range.x) / (u_range.y - u_range.x), 0.0, 1.0);
-  vec3 base = texture(u_palette, (c * 255.0 + 0.5) / 256.0).rgb;
-  float diffuse = max(dot(n, u_light), 0.0);
-  float specular = pow(max(dot(n, normalize(u_light + to_eye)), 0.0), 48.0);
-  o_colour = vec4(base * (0.32 + 0.68 * diffuse) + vec3(0.18 * specular), 1.0);
+  o_colour = lit_surface(palette_colour(texture(u_height, v_uv).r), v_normal, v_pos);
 }
 )";
 
-const char* const kFullMeshVertex = R"(#version 330 core
+constexpr const char* kFullMeshVertex = R"(
 layout(location = 0) in vec3 a_pos;    // x_G, y_G, z - z_ref [m]
 layout(location = 1) in vec2 a_slope;  // dh/dx_G, dh/dy_G [m per G]
 uniform float u_zscale;
@@ -76,28 +92,17 @@ void main() {
 }
 )";
 
-const char* const kFullMeshFragment = R"(#version 330 core
+constexpr const char* kFullMeshFragment = R"(
 in float v_h;
 in vec3 v_normal;
 in vec3 v_pos;
-uniform sampler1D u_palette;
-uniform vec2 u_range;
-uniform vec3 u_eye;
-uniform vec3 u_light;
 out vec4 o_colour;
 void main() {
-  vec3 n = normalize(v_normal);
-  vec3 to_eye = normalize(u_eye - v_pos);
-  if (dot(n, to_eye) < 0.0) n = -n;
-  float c = clamp((v_h - u_range.x) / (u_range.y - u_range.x), 0.0, 1.0);
-  vec3 base = texture(u_palette, (c * 255.0 + 0.5) / 256.0).rgb;
-  float diffuse = max(dot(n, u_light), 0.0);
-  float specular = pow(max(dot(n, normalize(u_light + to_eye)), 0.0), 48.0);
-  o_colour = vec4(base * (0.32 + 0.68 * diffuse) + vec3(0.18 * specular), 1.0);
+  o_colour = lit_surface(palette_colour(v_h), v_normal, v_pos);
 }
 )";
 
-const char* const kImageVertex = R"(#version 330 core
+constexpr const char* kImageVertex = R"(
 layout(location = 0) in vec2 a_uv;  // quad corner in texture coordinates
 uniform vec2 u_half;
 uniform float u_z;                  // height of the image plane [G]
@@ -109,20 +114,16 @@ void main() {
 }
 )";
 
-const char* const kImageFragment = R"(#version 330 core
+constexpr const char* kImageFragment = R"(
 in vec2 v_uv;
 uniform sampler2D u_height;         // nearest when magnified: one scan pixel, one flat colour
-uniform sampler1D u_palette;
-uniform vec2 u_range;
 out vec4 o_colour;
 void main() {
-  float h = texture(u_height, v_uv).r;
-  float c = clamp((h - u_range.x) / (u_range.y - u_range.x), 0.0, 1.0);
-  o_colour = vec4(texture(u_palette, (c * 255.0 + 0.5) / 256.0).rgb, 1.0);
+  o_colour = vec4(palette_colour(texture(u_height, v_uv).r), 1.0);
 }
 )";
 
-const char* const kMarkerVertex = R"(#version 330 core
+constexpr const char* kMarkerVertex = R"(
 layout(location = 0) in vec3 a_pos;     // model space
 layout(location = 1) in vec3 a_normal;
 uniform mat4 u_model;                   // model -> G
@@ -138,7 +139,7 @@ void main() {
 }
 )";
 
-const char* const kMarkerFragment = R"(#version 330 core
+constexpr const char* kMarkerFragment = R"(
 in vec3 v_normal;
 in vec3 v_pos;
 uniform vec3 u_colour;
@@ -155,7 +156,7 @@ void main() {
 }
 )";
 
-const char* const kLineVertex = R"(#version 330 core
+constexpr const char* kLineVertex = R"(
 layout(location = 0) in vec3 a_pos;   // [G]
 layout(location = 1) in float a_dist; // distance from the segment's start [G]
 uniform mat4 u_mvp;
@@ -166,7 +167,7 @@ void main() {
 }
 )";
 
-const char* const kLineFragment = R"(#version 330 core
+constexpr const char* kLineFragment = R"(
 in float v_dist;
 uniform vec3 u_colour;
 uniform float u_dash;                 // dot period [G]
@@ -176,5 +177,25 @@ void main() {
   o_colour = vec4(u_colour, 1.0);
 }
 )";
+
+// Each stage's pieces, in the order glShaderSource joins them.
+constexpr const char* kGridVertexParts[] = {kVersion, kGridVertex};
+constexpr const char* kGridFragmentParts[] = {kVersion, kPaletteColour, kLitSurface, kGridFragment};
+constexpr const char* kFullMeshVertexParts[] = {kVersion, kFullMeshVertex};
+constexpr const char* kFullMeshFragmentParts[] = {kVersion, kPaletteColour, kLitSurface, kFullMeshFragment};
+constexpr const char* kImageVertexParts[] = {kVersion, kImageVertex};
+constexpr const char* kImageFragmentParts[] = {kVersion, kPaletteColour, kImageFragment};
+constexpr const char* kMarkerVertexParts[] = {kVersion, kMarkerVertex};
+constexpr const char* kMarkerFragmentParts[] = {kVersion, kMarkerFragment};
+constexpr const char* kLineVertexParts[] = {kVersion, kLineVertex};
+constexpr const char* kLineFragmentParts[] = {kVersion, kLineFragment};
+
+}  // namespace
+
+const gl::ProgramSource kSurfaceGrid{"surface grid", kGridVertexParts, kGridFragmentParts};
+const gl::ProgramSource kFullMesh{"full mesh", kFullMeshVertexParts, kFullMeshFragmentParts};
+const gl::ProgramSource kImage{"image", kImageVertexParts, kImageFragmentParts};
+const gl::ProgramSource kMarker{"marker", kMarkerVertexParts, kMarkerFragmentParts};
+const gl::ProgramSource kDottedLine{"dotted line", kLineVertexParts, kLineFragmentParts};
 
 }  // namespace telenano::viewer::shaders

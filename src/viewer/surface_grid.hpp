@@ -5,11 +5,21 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "draw_context.hpp"
 #include "telenano/viewer/lod.hpp"
 
 namespace telenano::viewer {
+
+// Two counter-clockwise triangles per cell of a cols x rows grid whose
+// (cols + 1) x (rows + 1) vertices are numbered row by row: the indices of
+// the LOD grid and of the full mesh (allocates).
+std::vector<std::uint32_t> cell_triangles(int cols, int rows);
+
+// Uploads `indices` into `buffer` as the bound vertex array's element buffer.
+void upload_indices(GLuint buffer, const std::vector<std::uint32_t>& indices);
 
 class SurfaceGrid {
  public:

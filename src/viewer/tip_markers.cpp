@@ -76,8 +76,8 @@ void upload_mesh(GLuint vao, GLuint vbo, const std::vector<float>& v) {
 }  // namespace
 
 TipMarkers::TipMarkers()
-    : lit_(gl::make_program("marker", shaders::kMarkerVertex, shaders::kMarkerFragment)),
-      dotted_(gl::make_program("dotted line", shaders::kLineVertex, shaders::kLineFragment)),
+    : lit_(gl::make_program(shaders::kMarker)),
+      dotted_(gl::make_program(shaders::kDottedLine)),
       line_vao_(gl::make_vertex_array()),
       line_vertices_(gl::make_buffer()) {
   for (auto [mesh, data] : {std::pair{&sphere_, sphere_triangles()}, std::pair{&cone_, cone_triangles()}}) {

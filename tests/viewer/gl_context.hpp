@@ -14,8 +14,10 @@
 
 namespace telenano::viewer::test {
 
-// One context per test process, current on the main thread, never destroyed
-// (Mesa's own exit handlers may run before static destructors).
+// One context per test process, never destroyed (Mesa's own exit handlers
+// may run before static destructors), made current on the calling thread at
+// every call: a context of a test's own (render_still makes one) leaves none
+// current when it goes.
 inline HeadlessContext* gl_context(std::string& why) {
   static std::string reason;
   static HeadlessContext* context = [] {
@@ -27,6 +29,7 @@ inline HeadlessContext* gl_context(std::string& why) {
     }
   }();
   why = reason;
+  if (context != nullptr) context->make_current();
   return context;
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <span>
@@ -37,5 +38,17 @@ SurfaceFile read_png_file(const std::filesystem::path& path, const PngScale& sca
 // map gives level 0); `zmin`, `zmax` receive the range to read it back with.
 // For tests, seed corpora and export to image tools.
 std::vector<std::byte> write_png16(const HeightMap& map, double& zmin, double& zmax);
+
+// How encode_png reads its rows.
+enum class PngLayout {
+  kGray16,        // 16-bit gray, big-endian: 2 bytes a pixel
+  kRgbFromRgba8,  // 8-bit RGBA, 4 bytes a pixel, written as RGB (the alpha byte dropped)
+};
+
+// The PNG of `height` rows of `width` pixels each (libpng's writer, shared by
+// write_png16 and the viewer's stills). Returns false with libpng's message
+// in `error` when libpng cannot encode them.
+bool encode_png(std::uint32_t width, std::uint32_t height, PngLayout layout, std::uint8_t* const* rows,
+                std::vector<std::byte>& out, std::string& error);
 
 }  // namespace telenano::surface
