@@ -90,7 +90,7 @@ DeformationUpdate SurfaceDeformer::touch(const TipContact& contact) noexcept {
     u.ignored = true;
     return u;
   }
-  const bool elastic = params_.recovery == Recovery::elastic;
+  const bool elastic = params_.recovery == Recovery::kElastic;
   if (elastic) u.restored = restore_last();
   if (contact.depth <= 0.0) {
     last_ = PixelRect{};
@@ -156,7 +156,7 @@ DeformationUpdate SurfaceDeformer::touch(const TipContact& contact) noexcept {
 
 DeformationUpdate SurfaceDeformer::release() noexcept {
   DeformationUpdate u;
-  if (params_.recovery == Recovery::elastic) {
+  if (params_.recovery == Recovery::kElastic) {
     u.restored = restore_last();
   } else {
     last_ = PixelRect{};

@@ -103,7 +103,7 @@ void GuiApp::build(const GuiSettings& s) {
   auto stack = std::make_unique<StackSession>(std::make_unique<runtime::TeleopStack>(config));
   viewer::check_displayable(stack->scan(), "surface");
   deformation::DeformerParams dp = config.deformer;
-  if (config.plastic_marks) dp.recovery = deformation::Recovery::plastic;
+  if (config.plastic_marks) dp.recovery = deformation::Recovery::kPlastic;
   auto deformer = std::make_unique<deformation::SurfaceDeformer>(stack->scan(), dp);
 
   // Everything that can fail has: replace the running stack.

@@ -8,7 +8,7 @@
 namespace telenano::runtime {
 
 DeferredMarks::DeferredMarks(deformation::SurfaceDeformer& deformer, std::size_t capacity) : deformer_(deformer) {
-  if (deformer.params().recovery != deformation::Recovery::plastic)
+  if (deformer.params().recovery != deformation::Recovery::kPlastic)
     throw InvalidParameter("deformer", "elastic", "must be plastic: an elastic surface springs back, there is no mark");
   if (capacity == 0) throw InvalidParameter("capacity", 0.0, "must be >= 1");
   queue_.resize(capacity);

@@ -150,7 +150,7 @@ TeleopStack::TeleopStack(const StackConfig& config) : config_(config) {
   const slave::SimulatedAfmParameters ap = stack_afm_parameters(config, start_);
   if (config.plastic_marks) {
     deformation::DeformerParams dp = config.deformer;
-    dp.recovery = deformation::Recovery::plastic;
+    dp.recovery = deformation::Recovery::kPlastic;
     deformer_ = std::make_unique<deformation::SurfaceDeformer>(scan_, dp);
     afm_ = std::make_unique<slave::SimulatedAfm>(ap, deformer_->deformed());
   } else {

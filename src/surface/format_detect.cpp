@@ -36,12 +36,12 @@ bool nanoscope_extension(std::string_view name) noexcept {
 
 Detection detect_format(std::span<const std::byte> head, std::string_view file_name) noexcept {
   const std::array<Detection, 6> scores{{
-      {Format::gwy, detect_gwy(head) + (ext_is(file_name, ".gwy") ? 10 : 0)},
-      {Format::gsf, detect_gsf(head) + (ext_is(file_name, ".gsf") ? 10 : 0)},
-      {Format::nanoscope, detect_nanoscope(head) + (nanoscope_extension(file_name) ? 10 : 0)},
-      {Format::sxm, detect_sxm(head) + (ext_is(file_name, ".sxm") ? 10 : 0)},
-      {Format::png, detect_png(head) + (ext_is(file_name, ".png") ? 10 : 0)},
-      {Format::ascii, detect_ascii(head) + (ext_is(file_name, ".txt") || ext_is(file_name, ".asc") ? 10 : 0)},
+      {Format::kGwy, detect_gwy(head) + (ext_is(file_name, ".gwy") ? 10 : 0)},
+      {Format::kGsf, detect_gsf(head) + (ext_is(file_name, ".gsf") ? 10 : 0)},
+      {Format::kNanoscope, detect_nanoscope(head) + (nanoscope_extension(file_name) ? 10 : 0)},
+      {Format::kSxm, detect_sxm(head) + (ext_is(file_name, ".sxm") ? 10 : 0)},
+      {Format::kPng, detect_png(head) + (ext_is(file_name, ".png") ? 10 : 0)},
+      {Format::kAscii, detect_ascii(head) + (ext_is(file_name, ".txt") || ext_is(file_name, ".asc") ? 10 : 0)},
   }};
   Detection best;
   for (const auto& d : scores) {
@@ -53,13 +53,13 @@ Detection detect_format(std::span<const std::byte> head, std::string_view file_n
 
 std::string_view format_name(Format f) noexcept {
   switch (f) {
-    case Format::gwy: return "gwy";
-    case Format::gsf: return "gsf";
-    case Format::nanoscope: return "nanoscope";
-    case Format::sxm: return "sxm";
-    case Format::ascii: return "ascii";
-    case Format::png: return "png";
-    case Format::unknown: break;
+    case Format::kGwy: return "gwy";
+    case Format::kGsf: return "gsf";
+    case Format::kNanoscope: return "nanoscope";
+    case Format::kSxm: return "sxm";
+    case Format::kAscii: return "ascii";
+    case Format::kPng: return "png";
+    case Format::kUnknown: break;
   }
   return "unknown";
 }

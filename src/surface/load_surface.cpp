@@ -83,30 +83,30 @@ SurfaceFile read_surface_file(const std::filesystem::path& path, const std::map<
 
   MappedFile file(path);
   const auto bytes = file.bytes();
-  Format fmt = Format::unknown;
+  Format fmt = Format::kUnknown;
   if (!forced.empty()) {
-    for (Format f : {Format::gwy, Format::gsf, Format::nanoscope, Format::sxm, Format::ascii, Format::png}) {
+    for (Format f : {Format::kGwy, Format::kGsf, Format::kNanoscope, Format::kSxm, Format::kAscii, Format::kPng}) {
       if (format_name(f) == forced) fmt = f;
     }
-    if (fmt == Format::unknown) {
+    if (fmt == Format::kUnknown) {
       throw InvalidParameter("format", forced, "must be gwy, gsf, nanoscope, sxm, ascii, png or gwyddion");
     }
   } else {
     fmt = detect_format(bytes.first(std::min<std::size_t>(bytes.size(), 4096)), file.path()).format;
   }
   switch (fmt) {
-    case Format::gwy: return read_gwy(bytes, file.path());
-    case Format::gsf: return read_gsf(bytes, file.path());
-    case Format::nanoscope: return read_nanoscope(bytes, file.path());
-    case Format::sxm: return read_sxm(bytes, file.path());
-    case Format::ascii: {
+    case Format::kGwy: return read_gwy(bytes, file.path());
+    case Format::kGsf: return read_gsf(bytes, file.path());
+    case Format::kNanoscope: return read_nanoscope(bytes, file.path());
+    case Format::kSxm: return read_sxm(bytes, file.path());
+    case Format::kAscii: {
       AsciiOptions o;
       o.xreal = number(params, "xreal", o.xreal);
       o.yreal = number(params, "yreal", o.yreal);
       if (auto it = params.find("z_unit"); it != params.end()) o.z_unit = it->second;
       return read_ascii(bytes, file.path(), o);
     }
-    case Format::png: {
+    case Format::kPng: {
       PngScale s;
       s.xreal = number(params, "xreal", s.xreal);
       s.yreal = number(params, "yreal", s.yreal);
@@ -114,7 +114,7 @@ SurfaceFile read_surface_file(const std::filesystem::path& path, const std::map<
       s.zmax = number(params, "zmax", s.zmax);
       return read_png(bytes, file.path(), s);
     }
-    case Format::unknown: break;
+    case Format::kUnknown: break;
   }
   if (bytes.empty()) throw FormatError(file.path(), "unknown", "empty file");
   if (!find_gwyddion()) {

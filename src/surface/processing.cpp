@@ -56,7 +56,7 @@ void flatten_lines(HeightMap& m, LineMethod method) {
   for (std::size_t r = 0; r < m.yres; ++r) {
     Sample* z = m.data.data() + r * m.xres;
     double offset = 0.0;
-    if (method == LineMethod::mean) {
+    if (method == LineMethod::kMean) {
       for (std::size_t c = 0; c < m.xres; ++c) offset += z[c];
       offset /= static_cast<double>(m.xres);
     } else {

@@ -189,7 +189,7 @@ SurfaceCurvatureSample sample_bicubic_curvature(const HeightMap& m, double x, do
 }
 
 SurfaceSample sample(const HeightMap& map, double x, double y, Interpolation how) noexcept {
-  return how == Interpolation::bicubic ? sample_bicubic(map, x, y) : sample_bilinear(map, x, y);
+  return how == Interpolation::kBicubic ? sample_bicubic(map, x, y) : sample_bilinear(map, x, y);
 }
 
 }  // namespace telenano::surface

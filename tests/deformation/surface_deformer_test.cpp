@@ -111,7 +111,7 @@ TEST(SurfaceDeformer, ElasticRecoveryRestoresTheScanExactly) {
 
 TEST(SurfaceDeformer, PlasticMarksStayAndDoNotDeepenOnRepeat) {
   DeformerParams p;
-  p.recovery = Recovery::plastic;
+  p.recovery = Recovery::kPlastic;
   SurfaceDeformer d(rough_scan(), p);
   const TipContact a = at_pixel(d.scan(), 60, 60), b = at_pixel(d.scan(), 180, 190);
   d.touch(a);
@@ -178,7 +178,7 @@ TEST(SurfaceDeformer, NonFiniteInputChangesNothing) {
 
 TEST(SurfaceDeformer, UpdatesAllocateNothing) {
   ASSERT_TRUE(alloc_hook_installed());
-  for (Recovery mode : {Recovery::elastic, Recovery::plastic}) {
+  for (Recovery mode : {Recovery::kElastic, Recovery::kPlastic}) {
     DeformerParams p;
     p.recovery = mode;
     SurfaceDeformer d(rough_scan(), p);

@@ -18,7 +18,7 @@ surface::HeightMap scan() {
 
 deformation::SurfaceDeformer plastic() {
   deformation::DeformerParams p;
-  p.recovery = deformation::Recovery::plastic;
+  p.recovery = deformation::Recovery::kPlastic;
   return deformation::SurfaceDeformer(scan(), p);
 }
 

@@ -70,7 +70,7 @@ TwoTouches touch_twice(bool plastic) {
   EXPECT_EQ(touches, 2);
   if (plastic) {
     const auto* d = stack.deformer();
-    const auto how = surface::Interpolation::bicubic;
+    const auto how = surface::Interpolation::kBicubic;
     r.dent = surface::sample(d->scan(), last.x0, last.y0, how).z - surface::sample(d->deformed(), last.x0, last.y0, how).z;
   }
   return r;

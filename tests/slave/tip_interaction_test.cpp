@@ -212,7 +212,7 @@ TEST(TipInteraction, SlidingContactCostsOneForceEvaluationAndAboutOneSample) {
       ASSERT_TRUE(s.output.md.attached) << x;
       if (i % 97 == 0) {
         const Vec3 centre = s.warm_start.search.centre_S;
-        const surface::ClosestPoint cp = surface::closest_point_to_sphere(map, centre, 30e-9, {1e-6, surface::Interpolation::bicubic, 64, 200});
+        const surface::ClosestPoint cp = surface::closest_point_to_sphere(map, centre, 30e-9, {1e-6, surface::Interpolation::kBicubic, 64, 200});
         worst = std::max(worst, std::abs((centre - s.output.q_S).norm() - cp.distance));
       }
     }

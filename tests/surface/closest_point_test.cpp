@@ -51,7 +51,7 @@ TEST(ClosestPoint, FindsTheTipApexBesideTheSphere) {
   const HeightMap tips = make_tips({.xres = 256, .yres = 256, .xreal = 3e-6, .yreal = 3e-6});
   const Vec3 p(1.5e-6 + 3e-7, 1.5e-6, 6e-7);
   const ClosestPoint cp = closest_point_to_sphere(tips, p, 1e-8);
-  const double below = p.z() - sample(tips, p.x(), p.y(), Interpolation::bicubic).z;
+  const double below = p.z() - sample(tips, p.x(), p.y(), Interpolation::kBicubic).z;
   EXPECT_LT(cp.distance, below * 0.9);
   // Brute force on the pixel grid bounds it from above.
   double best = 1e9;

@@ -14,7 +14,7 @@ namespace {
 
 constexpr double kR = 30e-9;  // sphere radius [m]
 // The reference: a dense global search (64^2 scan, 200 iterations).
-const ClosestPointOptions kDense{1e-6, Interpolation::bicubic, 64, 200};
+const ClosestPointOptions kDense{1e-6, Interpolation::kBicubic, 64, 200};
 
 HeightMap tilted_plane() {
   HeightMap m = make_height_map(128, 128, 1e-6, 1e-6);

@@ -27,7 +27,7 @@ TEST(Processing, FlattenLinesRemovesRowOffsets) {
   HeightMap m = make_height_map(5, 3, 1.0, 1.0);
   for (std::size_t r = 0; r < 3; ++r)
     for (std::size_t c = 0; c < 5; ++c) m.set(r, c, 10.0 * static_cast<double>(r) + (c == 2 ? 100.0 : 0.0));
-  flatten_lines(m, LineMethod::median);
+  flatten_lines(m, LineMethod::kMedian);
   for (std::size_t r = 0; r < 3; ++r) EXPECT_EQ(m.at(r, 0), 0.0);  // the outlier does not move the median
   EXPECT_EQ(m.at(1, 2), 100.0);
 }
@@ -40,7 +40,7 @@ TEST(Processing, CropMovesOffsetsAndResampleKeepsTheArea) {
   EXPECT_DOUBLE_EQ(c.yoff, 5e-8);
   EXPECT_EQ(c.at(0, 0), m.at(5, 10));
   EXPECT_THROW(crop(m, 30, 0, 20, 1), InvalidParameter);
-  const HeightMap r = resample(m, 80, 40, Interpolation::bilinear);
+  const HeightMap r = resample(m, 80, 40, Interpolation::kBilinear);
   EXPECT_EQ(r.xreal, m.xreal);
   // Same size resample is the identity.
   const HeightMap same = resample(m, 40, 20);

@@ -151,7 +151,7 @@ TEST(Sampling, IsAllocationFree) {
   AllocationGuard guard;
   for (int i = 0; i < 1000; ++i) {
     acc += sample_bilinear(m, 0.01 * i, 0.003 * i).z + sample_bicubic(m, 0.007 * i, 0.002 * i).dz_dx;
-    acc += sample(m, 1.0, 1.0, Interpolation::bicubic).normal_S.z();
+    acc += sample(m, 1.0, 1.0, Interpolation::kBicubic).normal_S.z();
     acc += sample_bicubic_curvature(m, 0.005 * i, 0.001 * i).d2z_dxdy;
   }
   EXPECT_EQ(guard.count(), 0u);

@@ -33,8 +33,8 @@
 namespace telenano::deformation {
 
 enum class Recovery {
-  elastic,  // the surface springs back when the tip moves on or leaves
-  plastic,  // every dent stays (min with the existing surface)
+  kElastic,  // the surface springs back when the tip moves on or leaves
+  kPlastic,  // every dent stays (min with the existing surface)
 };
 
 // Read-only setup parameters.
@@ -45,7 +45,7 @@ struct DeformerParams {
   double cutoff_spreads = 3.0;             // patch half-size in spreads [-], in [1, 10]
   std::size_t max_patch_half_width = 64;   // cap of the patch half-size [px], in [1, 1024]: at most
                                            // (2 cap + 1)^2 pixels written per update (16641 by default)
-  Recovery recovery = Recovery::elastic;
+  Recovery recovery = Recovery::kElastic;
 };
 
 // A rectangle of pixels, rows from the top (HeightMap storage order).

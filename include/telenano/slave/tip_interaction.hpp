@@ -22,7 +22,7 @@ namespace telenano::slave {
 struct TipInteractionParameters : AdhesiveContactParameters {
   double near_field = 50e-9;        // clearance above which only the point below is sampled [m], > 0
   int local_iterations = 6;         // Newton samples of the warm-started search [-], 1..50
-  surface::ClosestPointOptions global_search{1e-6, surface::Interpolation::bicubic, 8, 20};
+  surface::ClosestPointOptions global_search{1e-6, surface::Interpolation::kBicubic, 8, 20};
 };
 
 // What the rest of the slave, the sensors and the ground truth read.

@@ -30,7 +30,7 @@ namespace telenano::surface {
 
 struct ClosestPointOptions {
   double max_search_radius = 1e-6;                 // bound on the lateral search [xy_unit]
-  Interpolation interpolation = Interpolation::bicubic;  // surface to refine on
+  Interpolation interpolation = Interpolation::kBicubic;  // surface to refine on
   int max_scan = 32;                               // scan samples per side of the square [-]
   int max_iterations = 20;                         // Gauss-Newton iterations [-]
 };

@@ -10,10 +10,10 @@
 
 namespace telenano::surface {
 
-enum class Format { unknown, gwy, gsf, nanoscope, sxm, ascii, png };
+enum class Format { kUnknown, kGwy, kGsf, kNanoscope, kSxm, kAscii, kPng };
 
 struct Detection {
-  Format format = Format::unknown;
+  Format format = Format::kUnknown;
   int score = 0;  // 0..100 (+10 when the extension agrees)
 };
 

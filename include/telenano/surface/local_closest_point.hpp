@@ -16,7 +16,7 @@ namespace telenano::surface {
 struct LocalSearchOptions {
   double near_field = 50e-9;  // clearance above which only the point below is sampled [m], > 0
   int iterations = 6;         // Newton samples of one round of the local search [-], >= 1
-  ClosestPointOptions global{1e-6, Interpolation::bicubic, 8, 20};  // the fallback's
+  ClosestPointOptions global{1e-6, Interpolation::kBicubic, 8, 20};  // the fallback's
 };
 
 // What one search leaves for the next (plain data, owned by the caller).

@@ -22,10 +22,10 @@ Plane fit_plane(const HeightMap& map);
 // Subtracts the fitted plane; the result has zero mean and no tilt. Returns it.
 Plane level_plane(HeightMap& map);
 
-enum class LineMethod { mean, median };
+enum class LineMethod { kMean, kMedian };
 // Line flattening (Gwyddion's "align rows"): subtracts from every row its
 // mean or median, removing the scan-line offsets of slow-axis drift.
-void flatten_lines(HeightMap& map, LineMethod method = LineMethod::median);
+void flatten_lines(HeightMap& map, LineMethod method = LineMethod::kMedian);
 
 // The sub-map of `width` x `height` pixels whose top-left pixel is (row, col)
 // (rows counted from the top). Real sizes shrink accordingly; the offsets
@@ -37,6 +37,6 @@ HeightMap crop(const HeightMap& map, std::size_t col, std::size_t row, std::size
 // the new pixel centres by `how`. Throws InvalidParameter for a zero or
 // absurd size.
 HeightMap resample(const HeightMap& map, std::size_t xres, std::size_t yres,
-                   Interpolation how = Interpolation::bicubic);
+                   Interpolation how = Interpolation::kBicubic);
 
 }  // namespace telenano::surface

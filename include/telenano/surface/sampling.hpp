@@ -16,8 +16,8 @@
 namespace telenano::surface {
 
 enum class Interpolation {
-  bilinear,  // C0; gradient piecewise constant per cell. Cheapest.
-  bicubic,   // Catmull-Rom (Keys a = -1/2): C1, exact on quadratics; may overshoot by a few % at steps.
+  kBilinear,  // C0; gradient piecewise constant per cell. Cheapest.
+  kBicubic,   // Catmull-Rom (Keys a = -1/2): C1, exact on quadratics; may overshoot by a few % at steps.
 };
 
 struct SurfaceSample {
