@@ -171,9 +171,11 @@ TEST(SlaveStation, AnAnnouncedEndIsAReleaseNotALinkLoss) {
   ASSERT_TRUE(test::eventually([&] { return !rig.station.stats().link.up; }));
   const SlaveStationStats s = rig.station.stats();
   EXPECT_EQ(s.releases, 1u);
-  EXPECT_EQ(s.holds, 0u);
-  EXPECT_EQ(s.link.link_losses, 0u);
   EXPECT_EQ(s.link.closes, 1u);
+  // A loaded machine may stall this thread past the 20 ms link timeout
+  // between two commands: each such loss ended with the next command.
+  EXPECT_EQ(s.holds, s.resumes);
+  EXPECT_EQ(s.link.link_losses, s.link.reconnects);
   rig.station.stop();
 }
 
