@@ -186,7 +186,7 @@ step render in_root 'build/src/app/telenano render --surface synthetic:tips,xres
 # What the test suite runs beside the compiler: the GUI tests' X server, the
 # network-namespace tools, the converter bridge, and clang's libFuzzer and
 # sanitizer runtimes (a one-line fuzz target, built and run once).
-step test-tools in_root 'for t in xvfb-run xauth Xvfb ip tc iptables gwyddion clang++ idlc; do
+step test-tools in_root 'for t in xvfb-run xauth Xvfb ip tc iptables gwyddion clang++ clang-format-14 idlc; do
     command -v $t >/dev/null || { echo "missing: $t"; exit 1; }; done
   printf "%s\n" "#include <cstddef>" "#include <cstdint>" \
     "extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }" >/tmp/f.cpp

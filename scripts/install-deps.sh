@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages telenano needs. Run as root.
 #   install-deps.sh            what building and running the telenano command needs
 #   install-deps.sh --tests    plus what the test suite needs (GoogleTest and Google
-#                              Benchmark, clang for the fuzzers, gwyddion for the
+#                              Benchmark, clang for the fuzzers, clang-format for the
+#                              style check, gwyddion for the
 #                              converter-bridge tests, debootstrap for the fresh-install check)
 # Checked on a fresh Debian 12 minbase by scripts/fresh-install-check.sh: a
 # package the build needs but this list does not name fails there.
@@ -22,6 +23,7 @@ build_pkgs=(
 test_pkgs=(
   libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs
   clang libclang-rt-14-dev   # libFuzzer + sanitizer runtimes for the fuzz targets
+  clang-format-14            # the style check (.clang-format)
   gwyddion                   # the optional converter for the formats we do not read natively
   xvfb xauth                 # the GUI tests under xvfb-run
   iproute2                   # network-namespace tests (ip, tc netem)

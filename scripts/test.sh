@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The test job: install what is needed, then
+# The test job: install what is needed, check the C++ style (.clang-format), then
 #   1. the fresh-install check: on a fresh Debian 12 minbase (debootstrap, in
 #      a chroot) the packages install-deps.sh names are enough to build and
 #      run telenano (scripts/fresh-install-check.sh);
@@ -26,6 +26,9 @@ stage() {  # prints how long the previous stage took, then the next one's title
   stage_start=$SECONDS
   echo "== $1 =="
 }
+
+stage "style: clang-format-14 --dry-run -Werror on src/ and include/"
+find src include -name '*.cpp' -o -name '*.hpp' -o -name '*.h' | sort | xargs clang-format-14 --dry-run -Werror
 
 if [[ -n "${TELENANO_IN_FRESH_ROOT:-}" ]]; then
   stage "fresh-install check: skipped, this is the fresh root it made"
