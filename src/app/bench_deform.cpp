@@ -18,7 +18,9 @@ void run_bench_deform(bool json) {
   const double u200 = f.update_us_200, u1024 = f.update_us_1024, u4096 = f.update_us_4096;
   const double full = f.full_recompute_us_1024;
   if (json) {
-    print_json({{"update_us_200", u200}, {"update_us_1024", u1024}, {"update_us_4096", u4096},
+    print_json({{"update_us_200", u200},
+                {"update_us_1024", u1024},
+                {"update_us_4096", u4096},
                 {"full_recompute_us_1024", full}});
     return;
   }
@@ -30,11 +32,10 @@ void run_bench_deform(bool json) {
 }
 
 const RegisterBench kBenchDeform("deform", [](CLI::App& parent) {
-  auto* cmd = parent.add_subcommand(
-      "deform", "Fuzzy deformation update on 200/1024/4096 px scans vs a full-grid recompute");
+  auto* cmd =
+      parent.add_subcommand("deform", "Fuzzy deformation update on 200/1024/4096 px scans vs a full-grid recompute");
   auto json = std::make_shared<bool>(false);
-  cmd->add_flag("--json", *json,
-                "Print JSON {update_us_200, update_us_1024, update_us_4096, full_recompute_us_1024}");
+  cmd->add_flag("--json", *json, "Print JSON {update_us_200, update_us_1024, update_us_4096, full_recompute_us_1024}");
   cmd->callback([json] { run_bench_deform(*json); });
 });
 

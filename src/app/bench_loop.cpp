@@ -54,17 +54,18 @@ void run_bench_loop(const LoopChoices& k, bool json, bool baseline) {
   const nlohmann::json components = components_us(r.components);
   const double spin_margin_us = r.spin_margin * 1e6;
   if (json) {
-    nlohmann::json doc{{"rate_hz", rate},
-                       {"seconds", seconds},
-                       {"ticks", r.ticks},
-                       {"period_error_us", {{"p50", period_error_us["p50"]}, {"p99", period_error_us["p99"]},
-                                            {"max", period_error_us["max"]}}},
-                       {"missed", r.missed},
-                       {"tick_us", {{"p50", tick_us["p50"]}, {"p99", tick_us["p99"]}, {"max", tick_us["max"]}}},
-                       {"components_us", components},
-                       {"realtime", r.realtime},
-                       {"cpu", r.cpu},
-                       {"spin_margin_us", spin_margin_us}};
+    nlohmann::json doc{
+        {"rate_hz", rate},
+        {"seconds", seconds},
+        {"ticks", r.ticks},
+        {"period_error_us",
+         {{"p50", period_error_us["p50"]}, {"p99", period_error_us["p99"]}, {"max", period_error_us["max"]}}},
+        {"missed", r.missed},
+        {"tick_us", {{"p50", tick_us["p50"]}, {"p99", tick_us["p99"]}, {"max", tick_us["max"]}}},
+        {"components_us", components},
+        {"realtime", r.realtime},
+        {"cpu", r.cpu},
+        {"spin_margin_us", spin_margin_us}};
     if (baseline)
       doc["baseline_sleep_only"] = {{"period_error_us", percentiles_us(b[LoopComponent::kPeriodError])},
                                     {"missed", b.missed},
@@ -76,10 +77,10 @@ void run_bench_loop(const LoopChoices& k, bool json, bool baseline) {
     return fmt::format("  {:<14} p50 {:8.2f}  p99 {:8.2f}  max {:9.2f} us\n", name, j["p50"].get<double>(),
                        j["p99"].get<double>(), j["max"].get<double>());
   };
-  std::string out = fmt::format("haptic loop at {} Hz for {} s ({} ticks, SCHED_FIFO {}, {}, spin margin {:.0f} us):\n",
-                                rate, seconds, r.ticks, r.realtime ? "granted" : "not granted",
-                                r.cpu >= 0 ? fmt::format("on CPU {}", r.cpu) : std::string("not pinned"),
-                                spin_margin_us);
+  std::string out =
+      fmt::format("haptic loop at {} Hz for {} s ({} ticks, SCHED_FIFO {}, {}, spin margin {:.0f} us):\n", rate,
+                  seconds, r.ticks, r.realtime ? "granted" : "not granted",
+                  r.cpu >= 0 ? fmt::format("on CPU {}", r.cpu) : std::string("not pinned"), spin_margin_us);
   out += line("period error", period_error_us);
   out += line("tick", tick_us);
   for (const auto& [name, j] : components.items())

@@ -52,7 +52,8 @@ nlohmann::json station_json(const net::LinkBenchStation& s) {
 }
 
 void run_bench_net(const BenchNetOptions& o) {
-  if (o.count < 100 || o.count > 10000000) throw InvalidParameter("--count", static_cast<double>(o.count), "must be in [100, 1e7]");
+  if (o.count < 100 || o.count > 10000000)
+    throw InvalidParameter("--count", static_cast<double>(o.count), "must be in [100, 1e7]");
   if (!(std::isfinite(o.rate) && o.rate >= 100.0 && o.rate <= 20000.0))
     throw InvalidParameter("--rate", o.rate, "must be in [100, 20000] Hz");
   net::LinkBenchParams p;

@@ -36,17 +36,19 @@ void run_bench_surface(bool json, std::size_t n) {
                 {"map_px", n}});
     return;
   }
-  std::cout << fmt::format("{} x {} map\n  gsf read   {:8.0f} MB/s ({:.0f} % of memcpy; goal >= 50 %)\n"
-                           "  gsf reload {:8.0f} MB/s into an existing map ({:.0f} % of memcpy)\n"
-                           "  gwy read   {:8.0f} MB/s\n  memcpy     {:8.0f} MB/s\n"
-                           "  fresh memory: gsf read {:.0f} MB/s, memcpy {:.0f} MB/s ({:.0f} %)\n"
-                           "  bilinear   {:8.1f} ns/sample near the tip (goal <= 50 ns), {:.1f} ns spread over the map\n",
-                           n, n, gsf_rate, 100 * gsf_rate / mem_rate, reuse_rate, 100 * reuse_rate / mem_rate, gwy_rate, mem_rate,
-                           fresh_rate, mem_fresh_rate, 100 * fresh_rate / mem_fresh_rate, ns, ns_cold);
+  std::cout << fmt::format(
+      "{} x {} map\n  gsf read   {:8.0f} MB/s ({:.0f} % of memcpy; goal >= 50 %)\n"
+      "  gsf reload {:8.0f} MB/s into an existing map ({:.0f} % of memcpy)\n"
+      "  gwy read   {:8.0f} MB/s\n  memcpy     {:8.0f} MB/s\n"
+      "  fresh memory: gsf read {:.0f} MB/s, memcpy {:.0f} MB/s ({:.0f} %)\n"
+      "  bilinear   {:8.1f} ns/sample near the tip (goal <= 50 ns), {:.1f} ns spread over the map\n",
+      n, n, gsf_rate, 100 * gsf_rate / mem_rate, reuse_rate, 100 * reuse_rate / mem_rate, gwy_rate, mem_rate,
+      fresh_rate, mem_fresh_rate, 100 * fresh_rate / mem_fresh_rate, ns, ns_cold);
 }
 
 const RegisterBench kBenchSurface("surface", [](CLI::App& parent) {
-  auto* cmd = parent.add_subcommand("surface", "Surface I/O and sampling: gsf/gwy read rate vs memcpy, bilinear sample cost");
+  auto* cmd =
+      parent.add_subcommand("surface", "Surface I/O and sampling: gsf/gwy read rate vs memcpy, bilinear sample cost");
   auto json = std::make_shared<bool>(false);
   auto n = std::make_shared<std::size_t>(4096);
   cmd->add_flag("--json", *json, "Print JSON {gsf_read_MBps, gwy_read_MBps, memcpy_MBps, sample_bilinear_ns}");

@@ -9,8 +9,7 @@ const RegisterCommand kBench("bench", [](CLI::App& parent) {
   auto* bench = parent.add_subcommand("bench", "Measure speed figures (percentiles, same-run baselines)");
   bench->require_subcommand(1, 1);
   auto& entries = bench_registry();
-  std::sort(entries.begin(), entries.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& e : entries) e.add(*bench);
 });
 

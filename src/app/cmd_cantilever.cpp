@@ -25,15 +25,15 @@ struct CantileverOptions {
 // CLI flag names for the library's parameter names, so that errors name
 // what the user typed.
 constexpr FlagName kFlags[] = {{"length", "--length"},
-                              {"width", "--width"},
-                              {"thickness", "--thickness"},
-                              {"tip_height", "--tip-height"},
-                              {"tilt", "--tilt-deg"},
-                              {"poisson", "--poisson"},
-                              {"kz", "--kz"},
-                              {"youngs_modulus", "--youngs-modulus"},
-                              {"yield_strength", "--yield-strength"},
-                              {"density", "--density"}};
+                               {"width", "--width"},
+                               {"thickness", "--thickness"},
+                               {"tip_height", "--tip-height"},
+                               {"tilt", "--tilt-deg"},
+                               {"poisson", "--poisson"},
+                               {"kz", "--kz"},
+                               {"youngs_modulus", "--youngs-modulus"},
+                               {"yield_strength", "--yield-strength"},
+                               {"density", "--density"}};
 
 void run(const CantileverOptions& o) {
   physics::CantileverParameters p;
@@ -84,8 +84,8 @@ void run(const CantileverOptions& o) {
       "  d_theta = {:.6g} m/N * Fx + {:.6g} m/N * Fz\n"
       "  wH/(lt) = {:.4g} (torsion-only lateral sensing wants >> 1)\n"
       "  thermal noise = {:.4g} m rms at {:g} K\n",
-      o.length, o.width, o.thickness, o.tip_height, o.tilt_deg, o.poisson, c->kz(), c->S(), c->kxz(),
-      c->k_phi(), c->ky(), c->kx(), c->dtheta_per_fx(), c->dtheta_per_fz(), c->torsion_design_ratio(),
+      o.length, o.width, o.thickness, o.tip_height, o.tilt_deg, o.poisson, c->kz(), c->S(), c->kxz(), c->k_phi(),
+      c->ky(), c->kx(), c->dtheta_per_fx(), c->dtheta_per_fz(), c->torsion_design_ratio(),
       c->thermal_noise(o.temperature), o.temperature);
   if (j.contains("fz_max"))
     std::cout << fmt::format("  Fz_max = {:.4g} N, d_theta_max = {:.4g} m (yield)\n", j["fz_max"].get<double>(),

@@ -53,8 +53,8 @@ void run_nondimensional(const MdOptions& o) {
     j = {{"P", p.P}, {"A", p.A}, {"state", p.attached ? "attached" : "free"}};
   } else {
     const auto& c = md->points();
-    j = {{"P_c", c.P_c}, {"A_c", c.A_c}, {"delta_off", c.delta_off}, {"P_off", c.P_off},
-         {"delta_in", c.delta_in}, {"P_in", c.P_in}};
+    j = {{"P_c", c.P_c},     {"A_c", c.A_c},           {"delta_off", c.delta_off},
+         {"P_off", c.P_off}, {"delta_in", c.delta_in}, {"P_in", c.P_in}};
   }
   if (o.json) {
     print_json(j);
@@ -85,9 +85,14 @@ void run_dimensional(const MdOptions& o) {
     throw Error("contact md: --load, --delta and --pull-off are nondimensional and need --lambda");
   const auto params = si_parameters(o);
   std::optional<physics::MaugisDugdaleContact> model;
-  with_flag_names({{"radius", "--radius"}, {"tip.E", "--youngs-modulus"}, {"tip.nu", "--poisson"},
-                   {"sample.E", "--sample-youngs-modulus"}, {"sample.nu", "--sample-poisson"},
-                   {"work_of_adhesion", "--work-of-adhesion"}, {"z0", "--z0"}, {"sigma0", "--sigma0"},
+  with_flag_names({{"radius", "--radius"},
+                   {"tip.E", "--youngs-modulus"},
+                   {"tip.nu", "--poisson"},
+                   {"sample.E", "--sample-youngs-modulus"},
+                   {"sample.nu", "--sample-poisson"},
+                   {"work_of_adhesion", "--work-of-adhesion"},
+                   {"z0", "--z0"},
+                   {"sigma0", "--sigma0"},
                    {"lambda", "--radius (gives lambda)"}},
                   [&] { model.emplace(params); });
   nlohmann::json j = {{"lambda", model->lambda()},
@@ -154,8 +159,10 @@ const RegisterCommand kContact("contact", [](CLI::App& parent) {
   md->add_option("--points", o->points, "Samples per leg")->capture_default_str();
   md->add_flag("--json", o->json, "Print JSON");
   md->callback([o] {
-    if (o->lambda) run_nondimensional(*o);
-    else run_dimensional(*o);
+    if (o->lambda)
+      run_nondimensional(*o);
+    else
+      run_dimensional(*o);
   });
 });
 

@@ -43,8 +43,9 @@ void run_convert(const ConvertOptions& o) {
     chosen = std::move(f.channels);
   } else {
     if (f.channels.size() > 1) {
-      std::cerr << fmt::format("telenano: note: {} has {} channels; writing channel {} ('{}') (choose with --channel)\n",
-                               o.in, f.channels.size(), f.channels.front().id, f.channels.front().title);
+      std::cerr << fmt::format(
+          "telenano: note: {} has {} channels; writing channel {} ('{}') (choose with --channel)\n", o.in,
+          f.channels.size(), f.channels.front().id, f.channels.front().title);
     }
     chosen.push_back(std::move(f.channels.front()));
   }
@@ -70,7 +71,8 @@ const RegisterCommand kConvert("convert", [](CLI::App& parent) {
   cmd->add_option("in", opts->in, "Input file path[,key=value...] or synthetic:NAME[,...]")->required();
   cmd->add_option("out", opts->out, "Output file, .gwy (all channels) or .gsf (one channel)")->required();
   cmd->add_option("--channel", opts->channel, "Channel id to write (default: all for .gwy, the first for .gsf)");
-  cmd->add_option("--level", opts->level, "Levelling before writing: none, plane (least-squares plane), lines (row medians)");
+  cmd->add_option("--level", opts->level,
+                  "Levelling before writing: none, plane (least-squares plane), lines (row medians)");
   cmd->callback([opts] { run_convert(*opts); });
 });
 

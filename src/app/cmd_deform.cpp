@@ -45,9 +45,9 @@ struct DeformOptions {
 
 // Errors name the flags (the library names its request's fields).
 constexpr FlagName kDentFlags[] = {{"radius", "--radius"},     {"tip_material", "--tip-material"},
-                                  {"material", "--material"}, {"youngs_modulus", "--youngs-modulus"},
-                                  {"poisson", "--poisson"},   {"depth", "--depth"},
-                                  {"load", "--load"}};
+                                   {"material", "--material"}, {"youngs_modulus", "--youngs-modulus"},
+                                   {"poisson", "--poisson"},   {"depth", "--depth"},
+                                   {"load", "--load"}};
 
 deformation::DentChoice choose_dent(const DeformOptions& o) {
   deformation::DentRequest r;
@@ -118,7 +118,8 @@ void run_deform(const DeformOptions& o) {
   surface::SurfaceFile file = surface::load_surface(o.surface);
   surface::HeightMap& scan = file.channels.front();
   if (!(x0 >= 0.0 && x0 <= scan.xreal && y0 >= 0.0 && y0 <= scan.yreal))
-    throw InvalidParameter("--at", o.at, fmt::format("outside the scan [0, {:g}] x [0, {:g}] m", scan.xreal, scan.yreal));
+    throw InvalidParameter("--at", o.at,
+                           fmt::format("outside the scan [0, {:g}] x [0, {:g}] m", scan.xreal, scan.yreal));
   if (choice.dent.depth <= 0.0)
     throw InvalidParameter(o.depth ? "--depth" : "--load", o.depth ? *o.depth : *o.load,
                            fmt::format("gives no dent (indentation {:g} m under adhesion)", choice.dent.depth));
@@ -146,33 +147,35 @@ void run_deform(const DeformOptions& o) {
 
   const double z_scan = surface::height_bilinear(deformer.scan(), x0, y0);
   if (o.json) {
-    print_json({{"surface", o.surface},
-                {"out", out.string()},
-                {"x0", x0},
-                {"y0", y0},
-                {"depth", contact.depth},
-                {"contact_radius", contact.contact_radius},
-                {"spread", q},
-                {"side_spreads", {{"right", rules[0].qx}, {"left", rules[1].qx}, {"up", rules[0].qy},
-                                  {"down", rules[3].qy}}},
-                {"model", choice.model},
-                {"z_scan_at_contact", z_scan},
-                {"z_at_contact", z_scan + deformation::rule_output(deformer.rules(), x0, y0)},
-                {"patch", {{"row0", u.written.row0}, {"col0", u.written.col0}, {"rows", u.written.rows},
-                           {"cols", u.written.cols}}},
-                {"capped", u.capped}});
+    print_json(
+        {{"surface", o.surface},
+         {"out", out.string()},
+         {"x0", x0},
+         {"y0", y0},
+         {"depth", contact.depth},
+         {"contact_radius", contact.contact_radius},
+         {"spread", q},
+         {"side_spreads", {{"right", rules[0].qx}, {"left", rules[1].qx}, {"up", rules[0].qy}, {"down", rules[3].qy}}},
+         {"model", choice.model},
+         {"z_scan_at_contact", z_scan},
+         {"z_at_contact", z_scan + deformation::rule_output(deformer.rules(), x0, y0)},
+         {"patch",
+          {{"row0", u.written.row0}, {"col0", u.written.col0}, {"rows", u.written.rows}, {"cols", u.written.cols}}},
+         {"capped", u.capped}});
     return;
   }
-  std::cout << fmt::format("wrote {}: dent d0 = {:.4g} m, a = {:.4g} m, q = {:.4g} m ({}), patch {} x {} px at row {}, col {}{}\n",
-                           out.string(), contact.depth, contact.contact_radius, q, choice.model, u.written.rows,
-                           u.written.cols, u.written.row0, u.written.col0, u.capped ? " (capped)" : "");
+  std::cout << fmt::format(
+      "wrote {}: dent d0 = {:.4g} m, a = {:.4g} m, q = {:.4g} m ({}), patch {} x {} px at row {}, col {}{}\n",
+      out.string(), contact.depth, contact.contact_radius, q, choice.model, u.written.rows, u.written.cols,
+      u.written.row0, u.written.col0, u.capped ? " (capped)" : "");
 }
 
 const RegisterCommand kDeform("deform", [](CLI::App& parent) {
   auto o = std::make_shared<DeformOptions>();
   auto* cmd = parent.add_subcommand(
-      "deform", "Write one fuzzy surface deformation (paper Sec. 4.2.1) as .gsf/.gwy, or --report the shape "
-                "comparison with the elastic half-space");
+      "deform",
+      "Write one fuzzy surface deformation (paper Sec. 4.2.1) as .gsf/.gwy, or --report the shape "
+      "comparison with the elastic half-space");
   cmd->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
   cmd->add_option("--at", o->at, "Contact point X,Y in frame S [m] (origin bottom-left of the scan)");
   cmd->add_option("--depth", o->depth, "Indentation d0 [m]");
@@ -183,7 +186,8 @@ const RegisterCommand kDeform("deform", [](CLI::App& parent) {
   cmd->add_option("--poisson", o->poisson, "Sample Poisson ratio nu [-] (with --youngs-modulus)");
   cmd->add_option("--tip-material", o->tip_material, "Tip material from the physics table (default Si)");
   cmd->add_option("--out", o->out, "Output file, .gsf or .gwy");
-  cmd->add_flag("--report", o->report, "Print the RMS shape difference to the Boussinesq reference over loads and materials");
+  cmd->add_flag("--report", o->report,
+                "Print the RMS shape difference to the Boussinesq reference over loads and materials");
   cmd->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o] { run_deform(*o); });
 });

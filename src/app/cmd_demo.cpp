@@ -56,8 +56,9 @@ void run_model_demo(const std::string& out_dir, std::ostream& out) {
 
 // The simulated AFM on the highest point of the demo surface.
 void run_instrument_demo(const std::string& surface_spec, double max_force, std::ostream& out) {
-  const experiment::InstrumentTouch r = with_flag_names({{"max_force", "--max-force"}, {"surface", "--surface"}},
-                                                        [&] { return experiment::run_instrument_touch(surface_spec, max_force); });
+  const experiment::InstrumentTouch r = with_flag_names({{"max_force", "--max-force"}, {"surface", "--surface"}}, [&] {
+    return experiment::run_instrument_touch(surface_spec, max_force);
+  });
   out << fmt::format(
       "telenano demo: the simulated AFM (paper Sec. 5 cantilever, kz = {:g} N/m, 34.4 nm/V bridge) on '{}'\n"
       "  ({} x {} px over {:.3g} x {:.3g} um), touching its highest point at ({:.3f}, {:.3f}) um, z = {:.1f} nm\n"
@@ -66,8 +67,8 @@ void run_instrument_demo(const std::string& surface_spec, double max_force, std:
       "  max repulsive force    {:.1f} nN (sensed through the bridge)\n"
       "  pull-off force         {:.1f} nN (sensed)\n"
       "  jump-off at undeflected gap {:+.3f} nm\n",
-      r.kz, surface_spec, r.xres, r.yres, r.xreal * 1e6, r.yreal * 1e6, r.apex_x * 1e6, r.apex_y * 1e6,
-      r.apex_z * 1e9, r.jump_in_gap * 1e9, r.max_force * 1e9, r.pull_off_force * 1e9, r.jump_off_gap * 1e9);
+      r.kz, surface_spec, r.xres, r.yres, r.xreal * 1e6, r.yreal * 1e6, r.apex_x * 1e6, r.apex_y * 1e6, r.apex_z * 1e9,
+      r.jump_in_gap * 1e9, r.max_force * 1e9, r.pull_off_force * 1e9, r.jump_off_gap * 1e9);
 }
 
 void run_experiments_demo(const std::string& out_dir, const std::string& surface_spec, std::ostream& out) {
@@ -84,9 +85,10 @@ void run_experiments_demo(const std::string& out_dir, const std::string& surface
       1e9 * z.predicted.jump_in_separation, 1e9 * z.predicted.jump_off_separation, dir.string());
   try {
     const auto d = experiment::run_deform_sequence(cfg, {}, dir / "deform-sequence");
-    out << fmt::format("The deformation sequence (Fig. 10): far, close, contact, pushing harder (dent {:.1f} nm)\n"
-                       "  frames: {}/deform-sequence/frame1_far.png ... frame4_harder.png, contact_sheet.png\n",
-                       1e9 * d.frames[3].dent, dir.string());
+    out << fmt::format(
+        "The deformation sequence (Fig. 10): far, close, contact, pushing harder (dent {:.1f} nm)\n"
+        "  frames: {}/deform-sequence/frame1_far.png ... frame4_harder.png, contact_sheet.png\n",
+        1e9 * d.frames[3].dent, dir.string());
   } catch (const Error& e) {
     out << "The deformation sequence needs a headless OpenGL context: " << e.what() << '\n';
   }
@@ -99,8 +101,9 @@ const RegisterCommand kDemo("demo", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand(
       "demo", "Headless demo: approach-retract of a Si tip on Si, exact MD, then through the simulated AFM");
   cmd->add_option("--out", *out_dir, "Directory for the curve and the experiments' figures")->capture_default_str();
-  cmd->add_option("--surface", *surface_spec,
-                  "Surface for the instrument part: file path[,key=value...] or synthetic:NAME (default synthetic:tips)");
+  cmd->add_option(
+      "--surface", *surface_spec,
+      "Surface for the instrument part: file path[,key=value...] or synthetic:NAME (default synthetic:tips)");
   cmd->add_option("--max-force", *max_force, "Repulsive force at which the instrument retracts [N] (default 100e-9)");
   cmd->callback([out_dir, surface_spec, max_force] {
     require_positive("--max-force", *max_force);  // before any output

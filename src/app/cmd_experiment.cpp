@@ -41,7 +41,8 @@ experiment::Progress progress_bar(const std::string& name) {
     if (pct == last) return;
     last = pct;
     const int filled = pct / 4;
-    std::fprintf(stderr, "\r%-10s [%.*s%*s] %3d%%", name.c_str(), filled, "#########################", 25 - filled, "", pct);
+    std::fprintf(stderr, "\r%-10s [%.*s%*s] %3d%%", name.c_str(), filled, "#########################", 25 - filled, "",
+                 pct);
     if (pct >= 100) std::fputc('\n', stderr);
     std::fflush(stderr);
   };
@@ -86,16 +87,23 @@ void run_experiment(const ExperimentOptions& o) {
           1e9 * r.predicted.jump_in_separation, 1e9 * r.jump_off_separation_m, 1e9 * r.predicted.jump_off_separation);
   } else if (o.name == "touch-xy") {
     const auto r = experiment::run_touch_xy(cfg, out, progress_bar(o.name));
-    doc = {{"fx_min_N", r.fx_min_N}, {"fx_max_N", r.fx_max_N}, {"fy_min_N", r.fy_min_N},
-           {"fy_max_N", r.fy_max_N}, {"contact_ticks", r.contact_ticks}};
+    doc = {{"fx_min_N", r.fx_min_N},
+           {"fx_max_N", r.fx_max_N},
+           {"fy_min_N", r.fy_min_N},
+           {"fy_max_N", r.fy_max_N},
+           {"contact_ticks", r.contact_ticks}};
     if (!o.json)
-      std::cout << fmt::format("touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n",
-                               1e9 * r.fx_min_N, 1e9 * r.fx_max_N, 1e9 * r.fy_min_N, 1e9 * r.fy_max_N, r.contact_ticks);
+      std::cout << fmt::format(
+          "touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n", 1e9 * r.fx_min_N,
+          1e9 * r.fx_max_N, 1e9 * r.fy_min_N, 1e9 * r.fy_max_N, r.contact_ticks);
   } else if (o.name == "deform-sequence") {
     const auto r = experiment::run_deform_sequence(cfg, {}, out, true, progress_bar(o.name));
     nlohmann::json frames = nlohmann::json::array();
     for (const auto& f : r.frames) {
-      frames.push_back({{"name", f.name}, {"png", f.png.string()}, {"fz_N", f.f_T_S.z()}, {"contact", f.in_contact},
+      frames.push_back({{"name", f.name},
+                        {"png", f.png.string()},
+                        {"fz_N", f.f_T_S.z()},
+                        {"contact", f.in_contact},
                         {"dent_m", f.dent}});
       if (!o.json)
         std::cout << fmt::format("{:<8} Fz {:8.2f} nN  {:<10} dent {:5.2f} nm  {}\n", f.name, 1e9 * f.f_T_S.z(),
@@ -111,8 +119,8 @@ void run_experiment(const ExperimentOptions& o) {
       rows.push_back({{"name", row.name}, {"paper_s", row.paper_s}, {"p50_s", row.p50_s}, {"p99_s", row.p99_s}});
       if (!o.json)
         std::cout << fmt::format("{:<18} paper {:>10}  here median {:9.2f} us  p99 {:9.2f} us\n", row.name,
-                                 row.paper_s > 0 ? fmt::format("{:.1f} us", 1e6 * row.paper_s) : "-",
-                                 1e6 * row.p50_s, 1e6 * row.p99_s);
+                                 row.paper_s > 0 ? fmt::format("{:.1f} us", 1e6 * row.paper_s) : "-", 1e6 * row.p50_s,
+                                 1e6 * row.p99_s);
     }
     doc = {{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}};
   } else {
@@ -134,9 +142,12 @@ void run_experiment(const ExperimentOptions& o) {
 }
 
 const RegisterCommand kExperiment("experiment", [](CLI::App& parent) {
-  auto* cmd = parent.add_subcommand("experiment", "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times)");
+  auto* cmd = parent.add_subcommand(
+      "experiment", "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times)");
   auto o = std::make_shared<ExperimentOptions>();
-  cmd->add_option("NAME", o->name, "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10) or loop-times (Table 1)")->required();
+  cmd->add_option("NAME", o->name,
+                  "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10) or loop-times (Table 1)")
+      ->required();
   cmd->add_option("--config", o->config, "TOML configuration (default: the paper's values, configs/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->add_flag("--json", o->json, "Print the summary as JSON");

@@ -39,7 +39,8 @@ void run_gui(const GuiCommandOptions& o) {
   s.levelling = viewer::levelling_by_name(o.level);
   if (o.view != "3d" && o.view != "2d") throw InvalidParameter("--view", o.view, "must be 3d or 2d");
   viewer::palette_by_name(o.palette);  // checked before the window opens
-  if (!(o.seconds >= 0.0 && o.seconds <= 86400.0)) throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s");
+  if (!(o.seconds >= 0.0 && o.seconds <= 86400.0))
+    throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s");
   gui::GuiWindowOptions w;
   const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
   w.width = static_cast<int>(width);

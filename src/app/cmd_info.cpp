@@ -52,8 +52,9 @@ void run_info(const InfoOptions& o) {
 const RegisterCommand kInfo("info", [](CLI::App& parent) {
   auto opts = std::make_shared<InfoOptions>();
   auto* cmd = parent.add_subcommand(
-      "info", "Show the channels of a scan (gwy, gsf, NanoScope, sxm, ASCII, PNG, or any format via gwyddion) "
-              "or of a synthetic:NAME surface");
+      "info",
+      "Show the channels of a scan (gwy, gsf, NanoScope, sxm, ASCII, PNG, or any format via gwyddion) "
+      "or of a synthetic:NAME surface");
   cmd->add_option("surface", opts->spec, "File path[,key=value...] or synthetic:NAME[,key=value...]")->required();
   cmd->add_flag("--json", opts->json, "Print JSON: format, channels with id, title, sizes [SI], units, z range");
   cmd->callback([opts] { run_info(*opts); });

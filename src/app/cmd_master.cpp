@@ -111,17 +111,17 @@ void run_master(const MasterOptions& o) {
   net::MasterStation station(domain, p);
   const net::StationConfigMessage& sc = station.station();
   const std::string where = fmt::format("domain {} namespace \"{}\"", o.net.domain, o.net.ns);
-  std::cerr << fmt::format("master station on DDS {} ({} configuration): slave {} at {} Hz, "
-                           "link timeout {} ms, force fade {} ms\n",
-                           where, net::config_source(domain.params()), sc.surface, sc.rate_hz,
-                           1e3 * p.remote.link.timeout, 1e3 * p.fade);
+  std::cerr << fmt::format(
+      "master station on DDS {} ({} configuration): slave {} at {} Hz, "
+      "link timeout {} ms, force fade {} ms\n",
+      where, net::config_source(domain.params()), sc.surface, sc.rate_hz, 1e3 * p.remote.link.timeout, 1e3 * p.fade);
   runtime::Session& s = station.session();
   std::unique_ptr<runtime::Recorder> recorder;
   if (!o.record.empty())
-    recorder = runtime::start_recording(s, o.record,
-                                        fmt::format("telenano master: slave {} device {} profile {} alpha_p {} alpha_f {}",
-                                                    sc.surface, p.stack.device, p.stack.profile.name,
-                                                    p.stack.position_scale, p.stack.force_scale));
+    recorder = runtime::start_recording(
+        s, o.record,
+        fmt::format("telenano master: slave {} device {} profile {} alpha_p {} alpha_f {}", sc.surface, p.stack.device,
+                    p.stack.profile.name, p.stack.position_scale, p.stack.force_scale));
   gui::GuiWindowSummary window;
   bool window_closed = false;  // by its user, the session still running
   if (o.gui) {
@@ -157,10 +157,12 @@ void run_master(const MasterOptions& o) {
               {"slave_timeouts", w.slave_timeouts},
               {"passivity_ticks", w.passivity_ticks},
               {"commands_rejected_by_slave", station.remote().last_state().commands_rejected},
-              {"stopped_by", stop_signalled() ? "signal" : window_closed ? "window" : "end"}});
+              {"stopped_by", stop_signalled() ? "signal"
+                             : window_closed  ? "window"
+                                              : "end"}});
   if (o.gui) doc["gui"] = {{"frames", window.frames}, {"dents_shown", window.dents_shown}, {"error", window.error}};
-  const runtime::RecordingSummary recording = recorder ? add_recording_json(doc, o.record, *recorder)
-                                                      : runtime::RecordingSummary{};
+  const runtime::RecordingSummary recording =
+      recorder ? add_recording_json(doc, o.record, *recorder) : runtime::RecordingSummary{};
   if (recorder) doc["max_hand_force_N"] = recording.max_hand_force;
   if (o.json) {
     print_json(doc);
@@ -174,7 +176,8 @@ void run_master(const MasterOptions& o) {
 }
 
 const RegisterCommand kMaster("master", [](CLI::App& parent) {
-  auto* cmd = parent.add_subcommand("master", "Run the operator's site, headless or in the GUI, against a slave station over DDS");
+  auto* cmd = parent.add_subcommand(
+      "master", "Run the operator's site, headless or in the GUI, against a slave station over DDS");
   auto o = std::make_shared<MasterOptions>();
   add_operator_options(*cmd, o->stack, "virtual (headless: holds still), scripted, hand (simulated operator) or replay",
                        "Switch the passivity controller off (on by default over the network)");
@@ -185,7 +188,8 @@ const RegisterCommand kMaster("master", [](CLI::App& parent) {
                 "(with the deadman, release and press it again)");
   cmd->add_flag("--stop-slave", o->stop_slave, "Ask the slave station to stop when this run ends");
   cmd->add_flag("--no-realtime", o->no_realtime, "Do not ask for SCHED_FIFO");
-  cmd->add_option("--fade", o->fade, "Force fade before the link timeout [s], <= --link-timeout")->capture_default_str();
+  cmd->add_option("--fade", o->fade, "Force fade before the link timeout [s], <= --link-timeout")
+      ->capture_default_str();
   cmd->add_option("--connect-timeout", o->connect_timeout, "Wait this long for the slave station [s]")
       ->capture_default_str();
   cmd->add_option("--log-interval", o->log_interval, "Link statistics on stderr every this long [s] (0: none)")

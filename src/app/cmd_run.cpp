@@ -30,9 +30,10 @@ void run_session(const SessionRunOptions& o) {
 
   std::unique_ptr<runtime::Recorder> recorder;
   if (!o.record.empty())
-    recorder = runtime::start_recording(s, o.record,
-                                        fmt::format("telenano run: surface {} device {} profile {} alpha_p {} alpha_f {}",
-                                                    c.surface, c.device, c.profile.name, c.position_scale, c.force_scale));
+    recorder =
+        runtime::start_recording(s, o.record,
+                                 fmt::format("telenano run: surface {} device {} profile {} alpha_p {} alpha_f {}",
+                                             c.surface, c.device, c.profile.name, c.position_scale, c.force_scale));
   s.start();
   s.wait();
   if (recorder) runtime::stop_recording(s, *recorder);
@@ -40,18 +41,18 @@ void run_session(const SessionRunOptions& o) {
   const runtime::LoopStats& st = s.stats();
   nlohmann::json doc = session_json(s);
   doc["components_us"] = components_us(st);
-  const runtime::RecordingSummary recording = recorder ? add_recording_json(doc, o.record, *recorder)
-                                                      : runtime::RecordingSummary{};
+  const runtime::RecordingSummary recording =
+      recorder ? add_recording_json(doc, o.record, *recorder) : runtime::RecordingSummary{};
   if (recorder) doc["events"] = recording.events;
   if (o.json) {
     print_json(doc);
     return;
   }
   std::cout << fmt::format("{} ticks at {} Hz ({:.3f} s), SCHED_FIFO {}, {} missed deadlines\n", s.ticks(),
-                           c.session.rate_hz, doc["seconds"].get<double>(), s.realtime_granted() ? "granted" : "not granted",
-                           st.missed.load());
-  std::cout << fmt::format("period error p99 {:.1f} us, tick p99 {:.1f} us\n", doc["period_error_us"]["p99"].get<double>(),
-                           doc["tick_us"]["p99"].get<double>());
+                           c.session.rate_hz, doc["seconds"].get<double>(),
+                           s.realtime_granted() ? "granted" : "not granted", st.missed.load());
+  std::cout << fmt::format("period error p99 {:.1f} us, tick p99 {:.1f} us\n",
+                           doc["period_error_us"]["p99"].get<double>(), doc["tick_us"]["p99"].get<double>());
   if (recorder) std::cout << recording_line(o.record, recording);
 }
 

@@ -45,9 +45,9 @@ struct SlaveOptions {
 };
 
 nlohmann::json commands_json(const net::ValidatorCounts& c) {
-  return {{"accepted", c.accepted},       {"rejected", c.rejected()},   {"malformed", c.malformed},
-          {"non_finite", c.non_finite},   {"out_of_range", c.out_of_range}, {"foreign", c.foreign},
-          {"stale", c.stale},             {"rate_limited", c.rate_limited}};
+  return {{"accepted", c.accepted},     {"rejected", c.rejected()},       {"malformed", c.malformed},
+          {"non_finite", c.non_finite}, {"out_of_range", c.out_of_range}, {"foreign", c.foreign},
+          {"stale", c.stale},           {"rate_limited", c.rate_limited}};
 }
 
 void run_slave(const SlaveOptions& o) {
@@ -90,38 +90,39 @@ void run_slave(const SlaveOptions& o) {
 
   const net::SlaveStationStats s = station.stats();
   const runtime::LoopStats& ls = station.loop_stats();
-  nlohmann::json doc{{"ticks", s.ticks},
-                     {"seconds", static_cast<double>(s.ticks) / cfg.rate_hz},
-                     {"rate_hz", cfg.rate_hz},
-                     {"substeps", cfg.substeps},
-                     {"realtime", station.realtime_granted()},
-                     {"missed", s.missed},
-                     {"tick_us", percentiles_us(ls[runtime::LoopComponent::kTick])},
-                     {"period_error_us", percentiles_us(ls[runtime::LoopComponent::kPeriodError])},
-                     {"commands", commands_json(s.commands)},
-                     {"link", link_json(s.link)},
-                     {"holds", s.holds},
-                     {"resumes", s.resumes},
-                     {"releases", s.releases},
-                     {"holding", s.holding},
-                     {"max_hold_drift_m", s.max_hold_drift},
-                     {"max_attractive_N", s.fz_min},
-                     {"max_repulsive_N", s.fz_max},
-                     {"instrument", {{"rejected", s.rejected_by_instrument},
-                                     {"stage_clamps", s.stage_clamps},
-                                     {"rate_limits", s.rate_limits}}},
-                     {"slave_fault", slave::to_string(s.fault)},
-                     {"stopped_by", s.stop_requested ? "master" : (stop_signalled() ? "signal" : "seconds")}};
+  nlohmann::json doc{
+      {"ticks", s.ticks},
+      {"seconds", static_cast<double>(s.ticks) / cfg.rate_hz},
+      {"rate_hz", cfg.rate_hz},
+      {"substeps", cfg.substeps},
+      {"realtime", station.realtime_granted()},
+      {"missed", s.missed},
+      {"tick_us", percentiles_us(ls[runtime::LoopComponent::kTick])},
+      {"period_error_us", percentiles_us(ls[runtime::LoopComponent::kPeriodError])},
+      {"commands", commands_json(s.commands)},
+      {"link", link_json(s.link)},
+      {"holds", s.holds},
+      {"resumes", s.resumes},
+      {"releases", s.releases},
+      {"holding", s.holding},
+      {"max_hold_drift_m", s.max_hold_drift},
+      {"max_attractive_N", s.fz_min},
+      {"max_repulsive_N", s.fz_max},
+      {"instrument",
+       {{"rejected", s.rejected_by_instrument}, {"stage_clamps", s.stage_clamps}, {"rate_limits", s.rate_limits}}},
+      {"slave_fault", slave::to_string(s.fault)},
+      {"stopped_by", s.stop_requested ? "master" : (stop_signalled() ? "signal" : "seconds")}};
   if (o.json) {
     print_json(doc);
     return;
   }
   std::cout << fmt::format("{} ticks at {} Hz, SCHED_FIFO {}, {} missed deadlines\n", s.ticks, cfg.rate_hz,
                            station.realtime_granted() ? "granted" : "not granted", s.missed);
-  std::cout << fmt::format("commands: {} accepted, {} rejected ({} malformed, {} non-finite, {} out of range, "
-                           "{} foreign, {} stale, {} rate-limited)\n",
-                           s.commands.accepted, s.commands.rejected(), s.commands.malformed, s.commands.non_finite,
-                           s.commands.out_of_range, s.commands.foreign, s.commands.stale, s.commands.rate_limited);
+  std::cout << fmt::format(
+      "commands: {} accepted, {} rejected ({} malformed, {} non-finite, {} out of range, "
+      "{} foreign, {} stale, {} rate-limited)\n",
+      s.commands.accepted, s.commands.rejected(), s.commands.malformed, s.commands.non_finite, s.commands.out_of_range,
+      s.commands.foreign, s.commands.stale, s.commands.rate_limited);
   std::cout << link_line("slave", s.link) << '\n';
   std::cout << fmt::format("holds after link loss {}, resumed {}, Fz from {:.2f} to {:.2f} nN\n", s.holds, s.resumes,
                            1e9 * s.fz_min, 1e9 * s.fz_max);
@@ -132,13 +133,15 @@ const RegisterCommand kSlave("slave", [](CLI::App& parent) {
   auto o = std::make_shared<SlaveOptions>();
   cmd->add_option("--surface", o->surface, "Scan file or synthetic:NAME[,key=value...]")->required();
   cmd->add_option("--config", o->config, "TOML configuration (configs/paper.toml keys; the flags below override it)");
-  o->channel_opt = cmd->add_option("--channel", o->channel, "Channel id of the scan (default: the first height channel)");
-  o->clearance_opt = cmd->add_option("--clearance", o->clearance, "Tip above the surface at the start [m]")
-                         ->capture_default_str();
+  o->channel_opt =
+      cmd->add_option("--channel", o->channel, "Channel id of the scan (default: the first height channel)");
+  o->clearance_opt =
+      cmd->add_option("--clearance", o->clearance, "Tip above the surface at the start [m]")->capture_default_str();
   o->seed_opt = cmd->add_option("--seed", o->seed, "Noise seed of the simulated AFM")->capture_default_str();
-  o->max_force_opt = cmd->add_option("--max-force", o->max_force,
-                                     "The station's Fz_max [N]: past it the probe-broken fault latches and motion "
-                                     "towards the sample stops, whatever the master sends (default: eq. 3 of the cantilever)");
+  o->max_force_opt =
+      cmd->add_option("--max-force", o->max_force,
+                      "The station's Fz_max [N]: past it the probe-broken fault latches and motion "
+                      "towards the sample stops, whatever the master sends (default: eq. 3 of the cantilever)");
   o->rate_opt = cmd->add_option("--rate", o->rate, "Station loop rate [Hz], 100 .. 20000")->capture_default_str();
   cmd->add_option("--seconds", o->seconds, "Stop after this long [s] (0: until SIGINT/SIGTERM or a master's stop)")
       ->capture_default_str();

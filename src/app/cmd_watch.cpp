@@ -79,8 +79,8 @@ void run_watch(const WatchOptions& o) {
                       {"range_min_m", {s.station.range_min.x(), s.station.range_min.y(), s.station.range_min.z()}},
                       {"range_max_m", {s.station.range_max.x(), s.station.range_max.y(), s.station.range_max.z()}}};
   if (s.have_master)
-    doc["master"] = {{"device", s.master.device},       {"device_model", s.master.device_model},
-                     {"rate_hz", s.master.rate_hz},     {"architecture", s.master.architecture},
+    doc["master"] = {{"device", s.master.device},          {"device_model", s.master.device_model},
+                     {"rate_hz", s.master.rate_hz},        {"architecture", s.master.architecture},
                      {"alpha_p", s.master.position_scale}, {"alpha_f", s.master.force_scale},
                      {"passivity", s.master.passivity}};
   if (o.json) {

@@ -19,8 +19,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "telenano 0.1.0");
 
   auto& entries = command_registry();
-  std::sort(entries.begin(), entries.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& e : entries) e.add(app);
 
   try {

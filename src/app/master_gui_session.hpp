@@ -8,8 +8,8 @@
 
 #include <string>
 
-#include "telenano/net/master_station.hpp"
 #include "telenano/gui/gui_session.hpp"
+#include "telenano/net/master_station.hpp"
 
 namespace telenano::app {
 

@@ -117,15 +117,17 @@ inline nlohmann::json link_json(const net::LinkSnapshot& s) {
           {"peer_sessions", s.peer_sessions},
           {"max_gap_s", s.max_gap},
           {"up", s.up},
-          {"rtt_us", {{"p50", 1e6 * s.rtt_p50}, {"p99", 1e6 * s.rtt_p99}, {"max", 1e6 * s.rtt_max}, {"count", s.rtt_count}}}};
+          {"rtt_us",
+           {{"p50", 1e6 * s.rtt_p50}, {"p99", 1e6 * s.rtt_p99}, {"max", 1e6 * s.rtt_max}, {"count", s.rtt_count}}}};
 }
 
 // One line for the log: packets, losses, gaps, round trip.
 inline std::string link_line(const char* who, const net::LinkSnapshot& s) {
-  return fmt::format("{}: link {}, sent {}, received {}, lost {}, late {}, gaps {} (longest {:.1f} ms), "
-                     "link losses {}, rtt p50 {:.0f} us p99 {:.0f} us max {:.0f} us",
-                     who, s.up ? "up" : "down", s.sent, s.received, s.lost, s.late, s.gaps, 1e3 * s.max_gap,
-                     s.link_losses, 1e6 * s.rtt_p50, 1e6 * s.rtt_p99, 1e6 * s.rtt_max);
+  return fmt::format(
+      "{}: link {}, sent {}, received {}, lost {}, late {}, gaps {} (longest {:.1f} ms), "
+      "link losses {}, rtt p50 {:.0f} us p99 {:.0f} us max {:.0f} us",
+      who, s.up ? "up" : "down", s.sent, s.received, s.lost, s.late, s.gaps, 1e3 * s.max_gap, s.link_losses,
+      1e6 * s.rtt_p50, 1e6 * s.rtt_p99, 1e6 * s.rtt_max);
 }
 
 }  // namespace telenano::app

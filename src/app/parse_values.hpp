@@ -15,7 +15,8 @@ namespace telenano::app {
 
 // Exactly N finite numbers separated by `sep`.
 template <std::size_t N>
-std::array<double, N> parse_numbers(std::string_view flag, const std::string& text, char sep, std::string_view expects) {
+std::array<double, N> parse_numbers(std::string_view flag, const std::string& text, char sep,
+                                    std::string_view expects) {
   std::array<double, N> out{};
   std::size_t pos = 0;
   for (std::size_t i = 0; i < N; ++i) {

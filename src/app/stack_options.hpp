@@ -35,7 +35,8 @@ struct StackOptions {
 inline void add_operator_options(CLI::App& cmd, StackOptions& o, const char* device_help,
                                  const char* passivity_help = "Switch the passivity controller off") {
   cmd.add_option("--device", o.device, device_help)->capture_default_str();
-  cmd.add_option("--device-spec", o.device_spec, "Device model for scripted/hand/replay: touch, omni, touchx, premium15, falcon")
+  cmd.add_option("--device-spec", o.device_spec,
+                 "Device model for scripted/hand/replay: touch, omni, touchx, premium15, falcon")
       ->capture_default_str();
   cmd.add_option("--profile", o.profile, "Built-in master motion: approach-retract, lateral-sweep, raster, hold")
       ->capture_default_str();

@@ -37,9 +37,9 @@ BilateralController::BilateralController(const ControllerParams& params, const m
   validate(params_.force_limits);
   validate(params_.stage_limits);
   if (params_.force_limits.max_force > spec.max_continuous_force)
-    throw InvalidParameter("max_force", params_.force_limits.max_force,
-                           "must not exceed the device's max continuous force " +
-                               std::to_string(spec.max_continuous_force) + " N");
+    throw InvalidParameter(
+        "max_force", params_.force_limits.max_force,
+        "must not exceed the device's max continuous force " + std::to_string(spec.max_continuous_force) + " N");
   require_non_negative("master_kp", params_.master_kp);
   require_non_negative("master_kv", params_.master_kv);
   require_non_negative("local_damping", params_.local_damping);

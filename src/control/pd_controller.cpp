@@ -8,8 +8,8 @@
 
 namespace telenano::control {
 
-PdGains PdGains::for_stage(double mass, double stage_stiffness, double stage_damping, double bandwidth,
-                           double zeta, bool compensate_flexure) {
+PdGains PdGains::for_stage(double mass, double stage_stiffness, double stage_damping, double bandwidth, double zeta,
+                           bool compensate_flexure) {
   require_positive("mass", mass);
   require_non_negative("stage_stiffness", stage_stiffness);
   require_non_negative("stage_damping", stage_damping);

@@ -58,8 +58,7 @@ void validate(const StageLimits& l) {
   require_positive("stage max_actuation", l.max_actuation);
 }
 
-Vec3 StageLimiter::limit_setpoint(const StageLimits& l, const Vec3& p_ST_ref, double dt,
-                                  std::uint32_t& fl) noexcept {
+Vec3 StageLimiter::limit_setpoint(const StageLimits& l, const Vec3& p_ST_ref, double dt, std::uint32_t& fl) noexcept {
   if (!p_ST_ref.allFinite()) {
     fl |= flags::kNonFiniteInput;
     return last_;

@@ -1,8 +1,8 @@
 #include "telenano/control/scaling.hpp"
 
-#include <Eigen/LU>
-
 #include <cmath>
+
+#include <Eigen/LU>
 
 #include "telenano/core/error.hpp"
 #include "telenano/core/validate.hpp"
@@ -11,8 +11,8 @@ namespace telenano::control {
 
 Mat3 phantom_to_sample() {
   Mat3 r;
-  r << 1, 0, 0,   //
-      0, 0, -1,   //
+  r << 1, 0, 0,  //
+      0, 0, -1,  //
       0, 1, 0;
   return r;
 }

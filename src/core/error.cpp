@@ -4,12 +4,10 @@
 
 namespace telenano {
 
-InvalidParameter::InvalidParameter(std::string_view parameter, double value,
-                                   std::string_view requirement)
+InvalidParameter::InvalidParameter(std::string_view parameter, double value, std::string_view requirement)
     : Error(fmt::format("{} = {}: {}", parameter, value, requirement)), parameter_(parameter) {}
 
-InvalidParameter::InvalidParameter(std::string_view parameter, std::string_view value,
-                                   std::string_view requirement)
+InvalidParameter::InvalidParameter(std::string_view parameter, std::string_view value, std::string_view requirement)
     : Error(fmt::format("{} = '{}': {}", parameter, value, requirement)), parameter_(parameter) {}
 
 InvalidParameter::InvalidParameter(Message, std::string message, std::string_view parameter)

@@ -28,8 +28,7 @@ double require_non_negative(std::string_view name, double value) {
 
 double require_open_interval(std::string_view name, double value, double lo, double hi) {
   require_finite(name, value);
-  if (!(value > lo && value < hi))
-    throw InvalidParameter(name, value, fmt::format("must lie in ({:g}, {:g})", lo, hi));
+  if (!(value > lo && value < hi)) throw InvalidParameter(name, value, fmt::format("must lie in ({:g}, {:g})", lo, hi));
   return value;
 }
 

@@ -35,7 +35,8 @@ IndexRange clip_range(double lo, double hi, double centre, double cap, std::size
 SurfaceDeformer::SurfaceDeformer(surface::HeightMap scan, const DeformerParams& params)
     : scan_(std::move(scan)), params_(params) {
   scan_.validate("scan");
-  if (scan_.xy_unit != "m") throw InvalidParameter("scan.xy_unit", scan_.xy_unit, "must be \"m\" (frame S is in metres)");
+  if (scan_.xy_unit != "m")
+    throw InvalidParameter("scan.xy_unit", scan_.xy_unit, "must be \"m\" (frame S is in metres)");
   if (scan_.z_unit != "m") throw InvalidParameter("scan.z_unit", scan_.z_unit, "must be \"m\" (a topography channel)");
   for (double z : scan_.data) {
     if (!std::isfinite(z)) throw InvalidParameter("scan.data", z, "must be finite (replace_non_finite first)");

@@ -4,8 +4,8 @@
 #include <fstream>
 #include <initializer_list>
 #include <set>
-#include <utility>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -63,7 +63,8 @@ class Reader {
       auto v = n->value_exact<std::int64_t>();
       if (!v) wrong_type(table, key, "an integer");
       out = static_cast<Int>(*v);
-      if (static_cast<std::int64_t>(out) != *v) throw FormatError(name_, "toml", fmt::format("{}.{} = {} is out of range", table, key, *v));
+      if (static_cast<std::int64_t>(out) != *v)
+        throw FormatError(name_, "toml", fmt::format("{}.{} = {} is out of range", table, key, *v));
     }
   }
   void boolean(const char* table, const char* key, bool& out) {
@@ -118,14 +119,16 @@ runtime::StartPoint start_of(const std::string& s, const std::string& name) {
   if (s == "highest") return runtime::StartPoint::kHighest;
   if (s == "centre" || s == "center") return runtime::StartPoint::kCentre;
   if (s == "lowest") return runtime::StartPoint::kLowest;
-  throw FormatError(name, "toml", fmt::format("surface.start = \"{}\" must be \"highest\", \"lowest\" or \"centre\"", s));
+  throw FormatError(name, "toml",
+                    fmt::format("surface.start = \"{}\" must be \"highest\", \"lowest\" or \"centre\"", s));
 }
 
 control::Architecture architecture_of(const std::string& s, const std::string& name) {
   if (s == "position-force") return control::Architecture::kPositionForce;
   if (s == "position-position") return control::Architecture::kPositionPosition;
-  throw FormatError(name, "toml",
-                    fmt::format("control.architecture = \"{}\" must be \"position-force\" or \"position-position\"", s));
+  throw FormatError(
+      name, "toml",
+      fmt::format("control.architecture = \"{}\" must be \"position-force\" or \"position-position\"", s));
 }
 
 }  // namespace
@@ -164,8 +167,9 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
   r.number("forces", "friction_coefficient", s.afm.interaction.friction_coefficient);
 
   physics::CantileverParameters& cl = s.afm.cantilever;
-  r.numbers("cantilever",
-            {{"length", &cl.length}, {"width", &cl.width}, {"thickness", &cl.thickness}, {"tip_height", &cl.tip_height}});
+  r.numbers(
+      "cantilever",
+      {{"length", &cl.length}, {"width", &cl.width}, {"thickness", &cl.thickness}, {"tip_height", &cl.tip_height}});
   r.number("cantilever", "kz", cl.kz);
   double tilt_deg = cl.tilt * 180.0 / M_PI;
   r.number("cantilever", "tilt_deg", tilt_deg);

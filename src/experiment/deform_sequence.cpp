@@ -9,12 +9,12 @@
 #include "telenano/core/error.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
+#include "telenano/viewer/camera.hpp"
 #include "telenano/viewer/display_frame.hpp"
 #include "telenano/viewer/image.hpp"
 #include "telenano/viewer/scene.hpp"
 #include "telenano/viewer/still.hpp"
 #include "telenano/viewer/tip_glyphs.hpp"
-#include "telenano/viewer/camera.hpp"
 
 namespace telenano::experiment {
 
@@ -46,7 +46,8 @@ double deepest(const surface::HeightMap& scan, const surface::HeightMap& deforme
 void blit(const viewer::RgbaImage& src, viewer::RgbaImage& dst, int x0, int y0) {
   for (int y = 0; y < src.height; ++y)
     std::memcpy(&dst.pixels[(static_cast<std::size_t>(y0 + y) * static_cast<std::size_t>(dst.width) +
-                             static_cast<std::size_t>(x0)) * 4],
+                             static_cast<std::size_t>(x0)) *
+                            4],
                 &src.pixels[static_cast<std::size_t>(y) * static_cast<std::size_t>(src.width) * 4],
                 static_cast<std::size_t>(src.width) * 4);
 }
@@ -87,8 +88,8 @@ DeformSequenceResult run_deform_sequence(const ExperimentConfig& config, const D
       if (progress && i % 100 == 0) progress(0.5 * static_cast<double>(i) / static_cast<double>(ticks));
     }
     if (!have_contact_frame || pick[1] == 0 || pick[0] == 0 || pick[0] >= pick[1])
-      throw Error(fmt::format("deform-sequence: the approach on {} found no {} (check surface and depth)", params.surface,
-                              have_contact_frame ? "attraction before contact" : "repulsive contact"));
+      throw Error(fmt::format("deform-sequence: the approach on {} found no {} (check surface and depth)",
+                              params.surface, have_contact_frame ? "attraction before contact" : "repulsive contact"));
   }
 
   // Pass 2: the same run, rendered at those ticks.
@@ -142,8 +143,9 @@ DeformSequenceResult run_deform_sequence(const ExperimentConfig& config, const D
       scene.force.scale = viewer::ForceScale::kLog;
       scene.force.floor = 0.1e-9;
       scene.force.full_scale = 300e-9;
-      const viewer::ScreenPoint ball = viewer::make_view_transform(scene.camera, scene.view, frame, still.width, still.height)
-                                           .project(frame.to_G(scene.tip.p_ST));
+      const viewer::ScreenPoint ball =
+          viewer::make_view_transform(scene.camera, scene.view, frame, still.width, still.height)
+              .project(frame.to_G(scene.tip.p_ST));
       f.ball_x = ball.x;
       f.ball_y = ball.y;
       const viewer::Cone cone = viewer::force_cone(frame.to_G(scene.tip.p_ST), f.f_T_S, scene.force);

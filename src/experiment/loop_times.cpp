@@ -59,14 +59,15 @@ void write_outputs(const LoopTimesResult& r, const ExperimentConfig& config, con
   for (const LoopTimeRow& row : r.rows) {
     md << "| " << row.name << " | " << fmt_s(row.paper_s) << " | " << fmt_s(row.p50_s) << " | " << fmt_s(row.p99_s)
        << " | " << row.note << " |\n";
-    rows.push_back({{"name", row.name}, {"paper_s", row.paper_s}, {"p50_s", row.p50_s}, {"p99_s", row.p99_s},
-                    {"note", row.note}});
+    rows.push_back(
+        {{"name", row.name}, {"paper_s", row.paper_s}, {"p50_s", row.p50_s}, {"p99_s", row.p99_s}, {"note", row.note}});
   }
   md << fmt::format("\nHaptic thread SCHED_FIFO: {}; missed deadlines: {}. Configuration: {}.\n",
                     r.realtime ? "granted" : "not granted", r.missed, config.source);
   if (!md) throw FileError((out / "table.md").string(), "write failed");
   std::ofstream js(out / "summary.json");
-  js << nlohmann::json{{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}, {"config", config.source}}.dump(2)
+  js << nlohmann::json{{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}, {"config", config.source}}.dump(
+            2)
      << '\n';
   if (!js) throw FileError((out / "summary.json").string(), "write failed");
 }
@@ -91,13 +92,14 @@ LoopTimesResult run_loop_times(const ExperimentConfig& config, const LoopTimesPa
     const double period = s.period();
     using runtime::LoopComponent;
     // The loop's period: nominal plus the error, as the time between tick starts.
-    r.rows.push_back({"haptic loop", 1e-3, period + 1e-9 * st[LoopComponent::kPeriodError].percentile(0.5),
-                      period + 1e-9 * st[LoopComponent::kPeriodError].percentile(0.99),
-                      fmt::format("time between tick starts at {} Hz (nominal + the period error)",
-                                  sc.session.rate_hz)});
-    r.rows.push_back({"haptic tick", 0.0, 1e-9 * st[LoopComponent::kTick].percentile(0.5),
-                      1e-9 * st[LoopComponent::kTick].percentile(0.99),
-                      fmt::format("device, controller, {} slave substeps, publish", stack.afm().parameters().substeps)});
+    r.rows.push_back(
+        {"haptic loop", 1e-3, period + 1e-9 * st[LoopComponent::kPeriodError].percentile(0.5),
+         period + 1e-9 * st[LoopComponent::kPeriodError].percentile(0.99),
+         fmt::format("time between tick starts at {} Hz (nominal + the period error)", sc.session.rate_hz)});
+    r.rows.push_back(
+        {"haptic tick", 0.0, 1e-9 * st[LoopComponent::kTick].percentile(0.5),
+         1e-9 * st[LoopComponent::kTick].percentile(0.99),
+         fmt::format("device, controller, {} slave substeps, publish", stack.afm().parameters().substeps)});
     r.realtime = s.realtime_granted();
     r.missed = st.missed.load();
   }

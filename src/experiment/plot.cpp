@@ -45,7 +45,8 @@ void panel(const std::vector<PLFLT>& t, const std::vector<std::vector<PLFLT>>& y
 }  // namespace
 
 void plot_force_figure(const std::vector<TraceRow>& rows, const ForcePlot& plot, const std::filesystem::path& path) {
-  if (rows.size() < 2) throw InvalidParameter("trace", static_cast<double>(rows.size()), "needs at least 2 rows to plot");
+  if (rows.size() < 2)
+    throw InvalidParameter("trace", static_cast<double>(rows.size()), "needs at least 2 rows to plot");
   // PLplot ends the process when it cannot open its output: the file is
   // made here first, so that a bad path is an error, not an exit.
   if (!std::ofstream(path, std::ios::binary | std::ios::trunc)) throw FileError(path.string(), "cannot be written");
@@ -72,10 +73,10 @@ void plot_force_figure(const std::vector<TraceRow>& rows, const ForcePlot& plot,
   plsetopt("geometry", geometry.c_str());
   plscolbg(255, 255, 255);
   plinit();
-  plscol0(15, 0, 0, 0);        // text and boxes black on white
-  plscol0(1, 200, 30, 30);     // x red
-  plscol0(9, 30, 60, 200);     // y blue
-  plscol0(3, 20, 140, 60);     // z green
+  plscol0(15, 0, 0, 0);     // text and boxes black on white
+  plscol0(1, 200, 30, 30);  // x red
+  plscol0(9, 30, 60, 200);  // y blue
+  plscol0(3, 20, 140, 60);  // z green
   plssub(1, 2);
   panel(t, master_mm, plot.master_axes, "master position [mm]", plot.title.c_str());
   panel(t, force_nN, plot.force_axes, "tip force [nN]", "force on the tip (> 0 repulsive)");

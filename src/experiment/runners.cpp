@@ -46,8 +46,12 @@ RunOutcome touch_xy(const fs::path& config, const fs::path& out, const std::func
                     const std::atomic<bool>& /*cancel*/) {
   const TouchXyResult r = run_touch_xy(config_from(config), out, progress);
   RunOutcome o;
-  o.summary = {{"Fx min", r.fx_min_N, "N"}, {"Fx max", r.fx_max_N, "N"}, {"Fy min", r.fy_min_N, "N"},
-               {"Fy max", r.fy_max_N, "N"}, {"Fz min", r.fz_min_N, "N"}, {"Fz max", r.fz_max_N, "N"},
+  o.summary = {{"Fx min", r.fx_min_N, "N"},
+               {"Fx max", r.fx_max_N, "N"},
+               {"Fy min", r.fy_min_N, "N"},
+               {"Fy max", r.fy_max_N, "N"},
+               {"Fz min", r.fz_min_N, "N"},
+               {"Fz max", r.fz_max_N, "N"},
                {"ticks in contact", static_cast<double>(r.contact_ticks), ""}};
   touch_files(o, out, r.stack);
   return o;

@@ -77,7 +77,8 @@ double instability(const slave::TipInteraction& ti, bool attached, double c, dou
   const double eps = 1e-3 * std::abs(dg);
   for (int i = 0; i <= n; ++i) {
     const double g = g_from + dg * i;
-    const double slope = (ti.normal_force(g + eps, attached, false) - ti.normal_force(g - eps, attached, false)) / (2 * eps);
+    const double slope =
+        (ti.normal_force(g + eps, attached, false) - ti.normal_force(g - eps, attached, false)) / (2 * eps);
     if (1.0 - c * slope <= 0.0) return g;
   }
   return g_to;
@@ -91,8 +92,8 @@ JumpPrediction predict_jumps(const slave::TipInteraction& ti) {
   p.compliance = ti.compliance()(2, 2);
   const double c = p.compliance;
   const physics::MaugisDugdaleContact& md = ti.contact();
-  const double h0 = md.jump_in_separation();    // MD's free branch ends here [m]
-  const double g_off = md.jump_off_separation(); // and the attached one here [m]
+  const double h0 = md.jump_in_separation();      // MD's free branch ends here [m]
+  const double g_off = md.jump_off_separation();  // and the attached one here [m]
   // Approach: from far above down to h0 on the free branch.
   const double g_in = instability(ti, false, c, 20e-9, h0);
   p.jump_in_separation = g_in - c * ti.normal_force(g_in, false, false);
@@ -134,18 +135,19 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
   if (!out.empty()) {
     write_outputs(r.trace,
                   {{"pull_off_N", r.pull_off_N},
-                {"max_repulsive_N", r.max_repulsive_N},
-                {"jump_in_separation_m", r.jump_in_separation_m},
-                {"jump_off_separation_m", r.jump_off_separation_m},
-                {"min_force_before_contact_N", r.min_force_before_contact_N},
-                {"max_hand_force_N", r.max_hand_force_N},
-                {"contact_ticks", r.contact_ticks},
-                {"ticks", r.trace.size()},
-                {"predicted", {{"jump_in_separation_m", r.predicted.jump_in_separation},
-                               {"jump_off_separation_m", r.predicted.jump_off_separation},
-                               {"pull_off_N", r.predicted.pull_off_force},
-                               {"compliance_m_per_N", r.predicted.compliance}}},
-                {"config", config.source}},
+                   {"max_repulsive_N", r.max_repulsive_N},
+                   {"jump_in_separation_m", r.jump_in_separation_m},
+                   {"jump_off_separation_m", r.jump_off_separation_m},
+                   {"min_force_before_contact_N", r.min_force_before_contact_N},
+                   {"max_hand_force_N", r.max_hand_force_N},
+                   {"contact_ticks", r.contact_ticks},
+                   {"ticks", r.trace.size()},
+                   {"predicted",
+                    {{"jump_in_separation_m", r.predicted.jump_in_separation},
+                     {"jump_off_separation_m", r.predicted.jump_off_separation},
+                     {"pull_off_N", r.predicted.pull_off_force},
+                     {"compliance_m_per_N", r.predicted.compliance}}},
+                   {"config", config.source}},
                   {"z-direction touch (Fig. 8): master approach, contact, retract", {1}, {2}}, out);
   }
   return r;
@@ -189,10 +191,16 @@ TouchXyResult run_touch_xy(const ExperimentConfig& config, const std::filesystem
   }
   if (!out.empty()) {
     write_outputs(r.trace,
-                  {{"fx_min_N", r.fx_min_N}, {"fx_max_N", r.fx_max_N}, {"fy_min_N", r.fy_min_N},
-                {"fy_max_N", r.fy_max_N}, {"fz_min_N", r.fz_min_N}, {"fz_max_N", r.fz_max_N},
-                {"contact_ticks", r.contact_ticks}, {"ticks", r.trace.size()},
-                {"start_m", {r.start_S.x(), r.start_S.y(), r.start_S.z()}}, {"config", config.source}},
+                  {{"fx_min_N", r.fx_min_N},
+                   {"fx_max_N", r.fx_max_N},
+                   {"fy_min_N", r.fy_min_N},
+                   {"fy_max_N", r.fy_max_N},
+                   {"fz_min_N", r.fz_min_N},
+                   {"fz_max_N", r.fz_max_N},
+                   {"contact_ticks", r.contact_ticks},
+                   {"ticks", r.trace.size()},
+                   {"start_m", {r.start_S.x(), r.start_S.y(), r.start_S.z()}},
+                   {"config", config.source}},
                   {"x-y direction touch (Fig. 9): the tip moved into a feature's flank and back", {0}, {0, 1, 2}}, out);
   }
   return r;

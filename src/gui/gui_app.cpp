@@ -1,11 +1,12 @@
 #include "telenano/gui/gui_app.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 #include <fmt/format.h>
 #include <imgui.h>
@@ -142,8 +143,9 @@ bool GuiApp::start_recording(const std::string& path) {
   try {
     recorder_ = runtime::start_recording(
         session_->session(), path,
-        external() ? fmt::format("telenano master gui: {} device {}", session_->remote(), settings_.stack.device)
-                   : fmt::format("telenano gui: surface {} device {}", settings_.stack.surface, settings_.stack.device));
+        external()
+            ? fmt::format("telenano master gui: {} device {}", session_->remote(), settings_.stack.device)
+            : fmt::format("telenano gui: surface {} device {}", settings_.stack.surface, settings_.stack.device));
     return true;
   } catch (const Error& e) {
     error_ = e.what();
@@ -230,7 +232,9 @@ void GuiApp::handle_input(const GuiInput& in, double dt) {
   // The device clamps its cursor to the workspace; clamping here as well
   // keeps the mouse from running away beyond it.
   const auto& box = device->spec().workspace_size;
-  for (int i = 0; i < 3; ++i) cursor_D_[i] = std::clamp(cursor_D_[i], -0.5 * box[static_cast<std::size_t>(i)], 0.5 * box[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 3; ++i)
+    cursor_D_[i] =
+        std::clamp(cursor_D_[i], -0.5 * box[static_cast<std::size_t>(i)], 0.5 * box[static_cast<std::size_t>(i)]);
   device->set_cursor(cursor_D_);
   device->set_buttons((deadman_ ? master::kButtonDeadman : 0u) | (in.clutch ? master::kButtonClutch : 0u));
 }
@@ -246,7 +250,8 @@ void GuiApp::frame(const GuiInput& input, int width, int height, double fb_scale
   renderer_.render(scene_, static_cast<int>(std::lround(v.w * fb_scale)), static_cast<int>(std::lround(v.h * fb_scale)),
                    static_cast<int>(std::lround(v.x * fb_scale)),
                    static_cast<int>(std::lround((static_cast<float>(height_) - v.y - v.h) * fb_scale)));
-  viewer::draw_overlay(*ImGui::GetBackgroundDrawList(), renderer_, scene_, static_cast<int>(v.w), static_cast<int>(v.h), v.x, v.y);
+  viewer::draw_overlay(*ImGui::GetBackgroundDrawList(), renderer_, scene_, static_cast<int>(v.w), static_cast<int>(v.h),
+                       v.x, v.y);
   draw_panels(width_, height_);
 }
 

@@ -79,8 +79,7 @@ void GuiApp::follow_experiment() {
       experiment_status_ = fmt::format("{} cancelled at {:.0f} %; the files it had written are in {}", runner_.name(),
                                        100.0 * runner_.progress(), run_out_);
       break;
-    default:
-      break;
+    default: break;
   }
 }
 
@@ -95,7 +94,7 @@ bool GuiApp::replay_experiment() {
   s.stack.device = "replay";
   s.stack.replay_session = o->session.string();
   s.stack.session.realtime = settings_.stack.session.realtime;  // the GUI's scheduling choice, not the run's
-  s.levelling = viewer::Levelling::kNone;   // the slave touches the surface the run touched
+  s.levelling = viewer::Levelling::kNone;                       // the slave touches the surface the run touched
   s.instrument_from_stack = true;  // the run's contact pair and stage gains: the slave repeats it bit for bit
   return apply(s);
 }
@@ -114,7 +113,8 @@ void GuiApp::panel_experiments() {
     for (const experiment::Runner& e : list) {
       if (ImGui::Selectable(e.name.c_str(), e.name == experiment_pick_) && e.name != experiment_pick_) {
         // The folder follows the choice unless the user typed one.
-        if (experiment_out_ == default_experiment_out(experiment_pick_)) experiment_out_ = default_experiment_out(e.name);
+        if (experiment_out_ == default_experiment_out(experiment_pick_))
+          experiment_out_ = default_experiment_out(e.name);
         experiment_pick_ = e.name;
       }
     }

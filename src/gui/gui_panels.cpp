@@ -96,9 +96,9 @@ void GuiApp::panel_surface() {
   if (session_ != nullptr) {
     const viewer::SurfaceInfo& i = renderer_.info();
     const viewer::LengthUnit u = viewer::length_unit(std::max(i.xreal, i.yreal));
-    ImGui::TextDisabled("%s: %zu x %zu px, %.3g x %.3g %s, z %.4g .. %.4g nm", session_->surface_format().c_str(), i.xres,
-                        i.yres, i.xreal * u.per_metre, i.yreal * u.per_metre, std::string(u.name).c_str(), 1e9 * i.z_lo,
-                        1e9 * i.z_hi);
+    ImGui::TextDisabled("%s: %zu x %zu px, %.3g x %.3g %s, z %.4g .. %.4g nm", session_->surface_format().c_str(),
+                        i.xres, i.yres, i.xreal * u.per_metre, i.yreal * u.per_metre, std::string(u.name).c_str(),
+                        1e9 * i.z_lo, 1e9 * i.z_hi);
   }
 }
 
@@ -229,7 +229,8 @@ void GuiApp::panel_device() {
   ImGui::TextColored(engaged ? kGreen : kRed, "controller %s%s%s", control::to_string(snap.control_status),
                      (snap.out.flags & control::flags::kDeadmanReleased) != 0 ? ", deadman released" : "",
                      (snap.out.flags & control::flags::kClutch) != 0 ? ", clutch" : "");
-  ImGui::Text("slave %s, peak |F| %.1f nN", slave::to_string(snap.slave_status.fault), 1e9 * snap.slave_status.peak_force);
+  ImGui::Text("slave %s, peak |F| %.1f nN", slave::to_string(snap.slave_status.fault),
+              1e9 * snap.slave_status.peak_force);
   ImGui::Text("%.1f s, %llu ticks at %.0f Hz, SCHED_FIFO %s", snap.t, static_cast<unsigned long long>(s.ticks()),
               s.params().rate_hz, s.realtime_granted() ? "granted" : "not granted");
   const std::string link = session_->link_status();
@@ -304,7 +305,8 @@ void GuiApp::panel_loop_times() {
   if (ImGui::BeginTable("times", 5, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
     for (const char* h : {"loop", "paper", "p50", "p99", "max"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
-    auto row = [](const char* name, const char* paper, double p50, double p99, double max, const char* unit, double scale) {
+    auto row = [](const char* name, const char* paper, double p50, double p99, double max, const char* unit,
+                  double scale) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name);
       ImGui::TableNextColumn();
@@ -320,7 +322,9 @@ void GuiApp::panel_loop_times() {
         const auto c = static_cast<runtime::LoopComponent>(i);
         const runtime::DurationHistogram& d = st[c];
         if (d.count() == 0) continue;
-        const char* paper = c == runtime::LoopComponent::kTick ? "< 1 ms" : c == runtime::LoopComponent::kForceCalc ? "6 us" : "";
+        const char* paper = c == runtime::LoopComponent::kTick        ? "< 1 ms"
+                            : c == runtime::LoopComponent::kForceCalc ? "6 us"
+                                                                      : "";
         row(runtime::to_string(c), paper, d.percentile(0.5), d.percentile(0.99), d.max(), "us", 1e-3);
       }
     }

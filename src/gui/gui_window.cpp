@@ -32,9 +32,10 @@ struct Glfw {
   Glfw() {
     glfwSetErrorCallback(on_glfw_error);
     if (glfwInit() == GLFW_FALSE)
-      throw Error(fmt::format("GLFW: cannot start: {}; the GUI needs a display (DISPLAY, or run it under "
-                              "xvfb-run -a -s \"-screen 0 1400x900x24\")",
-                              glfw_error));
+      throw Error(
+          fmt::format("GLFW: cannot start: {}; the GUI needs a display (DISPLAY, or run it under "
+                      "xvfb-run -a -s \"-screen 0 1400x900x24\")",
+                      glfw_error));
   }
   ~Glfw() { glfwTerminate(); }
 };
@@ -103,7 +104,8 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
   app_options.external_session = options.external_session;
   GuiApp app(settings, app_options);
   // A run asked for at the start: its failure shows in the window like any other.
-  if (!options.experiment.empty()) app.run_experiment(options.experiment, options.experiment_config, options.experiment_out);
+  if (!options.experiment.empty())
+    app.run_experiment(options.experiment, options.experiment_config, options.experiment_out);
   app.scene().view = options.view_2d ? viewer::ViewMode::kImage2d : viewer::ViewMode::kSurface3d;
   app.scene().palette = viewer::palette_by_name(options.palette);
   auto start = std::chrono::steady_clock::now();
@@ -137,9 +139,9 @@ GuiWindowSummary run_gui_window(const GuiSettings& settings, const GuiWindowOpti
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     imgui_lock.unlock();
     ++summary.frames;
-    const bool done = (!waiting && options.seconds > 0.0 &&
-                       std::chrono::duration<double>(now - start).count() >= options.seconds) ||
-                      (options.should_close && options.should_close());
+    const bool done =
+        (!waiting && options.seconds > 0.0 && std::chrono::duration<double>(now - start).count() >= options.seconds) ||
+        (options.should_close && options.should_close());
     if (done && !options.screenshot.empty()) viewer::write_png(options.screenshot, viewer::read_window(fb_w, fb_h));
     glfwSwapBuffers(window);
     if (done) glfwSetWindowShouldClose(window, GLFW_TRUE);

@@ -21,8 +21,7 @@ struct HandDynamics {
   // moving linearly from p_ref0 to p_ref1 with velocity v_ref. Semi-implicit
   // Euler with substeps of at most 1/20 of the fastest period (and <= 100 us),
   // so that the integration itself adds no energy. Real-time safe.
-  void step(double dt, const Vec3& p_ref0, const Vec3& p_ref1, const Vec3& v_ref,
-            const Vec3& f) noexcept {
+  void step(double dt, const Vec3& p_ref0, const Vec3& p_ref1, const Vec3& v_ref, const Vec3& f) noexcept {
     if (!(dt > 0.0)) return;
     const double omega = std::sqrt(stiffness / mass) + damping / mass;
     const double h_max = std::min(1e-4, 0.05 * 2.0 * 3.141592653589793 / std::max(omega, 1e-9));

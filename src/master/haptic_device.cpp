@@ -30,8 +30,7 @@ void validate_spec(const DeviceSpec& spec) {
   require_positive("spec.max_force", spec.max_force);
   require_positive("spec.max_continuous_force", spec.max_continuous_force);
   if (spec.max_continuous_force > spec.max_force)
-    throw InvalidParameter("spec.max_continuous_force", spec.max_continuous_force,
-                           "must not exceed spec.max_force");
+    throw InvalidParameter("spec.max_continuous_force", spec.max_continuous_force, "must not exceed spec.max_force");
   require_positive("spec.max_stiffness", spec.max_stiffness);
   require_positive("spec.max_damping", spec.max_damping);
   require_positive("spec.servo_rate", spec.servo_rate);

@@ -18,8 +18,7 @@ ReplayDevice::ReplayDevice(std::vector<ReplayFrame> frames, const DeviceSpec& sp
     if (!std::isfinite(f.t) || !f.p_DM.allFinite() || !f.v_DM.allFinite())
       throw InvalidParameter("replay frame " + std::to_string(i), f.t, "values must be finite");
     if (i > 0 && !(f.t > frames_[i - 1].t))
-      throw InvalidParameter("replay frame " + std::to_string(i) + " time", f.t,
-                             "times must strictly increase");
+      throw InvalidParameter("replay frame " + std::to_string(i) + " time", f.t, "times must strictly increase");
   }
 }
 
@@ -41,8 +40,7 @@ DeviceStatus ReplayDevice::do_read(double dt, DeviceState& out) noexcept {
     out.t = t_;
     out.p_DM = a.p_DM;
     out.v_DM = a.v_DM;
-    return cursor_ + 1 == frames_.size() && t_ > a.t + kSnap ? DeviceStatus::kFinished
-                                                              : DeviceStatus::kOk;
+    return cursor_ + 1 == frames_.size() && t_ > a.t + kSnap ? DeviceStatus::kFinished : DeviceStatus::kOk;
   }
   const ReplayFrame& b = frames_[cursor_ + 1];
   const double s = (t_ - a.t) / (b.t - a.t);

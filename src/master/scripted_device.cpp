@@ -13,16 +13,13 @@
 namespace telenano::master {
 
 Trajectory::Trajectory(std::vector<Waypoint> waypoints) : waypoints_(std::move(waypoints)) {
-  if (waypoints_.empty())
-    throw InvalidParameter("trajectory waypoints", 0.0, "need at least one waypoint");
+  if (waypoints_.empty()) throw InvalidParameter("trajectory waypoints", 0.0, "need at least one waypoint");
   for (std::size_t i = 0; i < waypoints_.size(); ++i) {
     const auto& w = waypoints_[i];
     if (!std::isfinite(w.t) || !w.p_DM.allFinite())
-      throw InvalidParameter("trajectory waypoint " + std::to_string(i), w.t,
-                             "time and position must be finite");
+      throw InvalidParameter("trajectory waypoint " + std::to_string(i), w.t, "time and position must be finite");
     if (i > 0 && !(w.t > waypoints_[i - 1].t))
-      throw InvalidParameter("trajectory waypoint " + std::to_string(i) + " time", w.t,
-                             "times must strictly increase");
+      throw InvalidParameter("trajectory waypoint " + std::to_string(i) + " time", w.t, "times must strictly increase");
   }
 }
 
@@ -41,8 +38,7 @@ TrajectoryPoint Trajectory::at(double t) const noexcept {
     return out;
   }
   // First waypoint with time > t; the segment is [it - 1, it].
-  const auto it = std::upper_bound(w.begin(), w.end(), t,
-                                   [](double value, const Waypoint& p) { return value < p.t; });
+  const auto it = std::upper_bound(w.begin(), w.end(), t, [](double value, const Waypoint& p) { return value < p.t; });
   const Waypoint& a = *(it - 1);
   const Waypoint& b = *it;
   const double span = b.t - a.t;
@@ -82,14 +78,12 @@ Trajectory Trajectory::from_csv(const std::filesystem::path& path) {
         if (cell.find_first_not_of(" \t", used) != std::string::npos) throw std::invalid_argument(cell);
       } catch (const std::exception&) {
         throw FormatError(path.string(), "trajectory CSV",
-                          "line " + std::to_string(line_no) + ", column " + std::to_string(n + 1) +
-                              ": '" + cell + "' is not a number");
+                          "line " + std::to_string(line_no) + ", column " + std::to_string(n + 1) + ": '" + cell +
+                              "' is not a number");
       }
       ++n;
     }
-    if (n < 4)
-      throw FormatError(path.string(), "trajectory CSV",
-                        "line " + std::to_string(line_no) + ": need t,x,y,z");
+    if (n < 4) throw FormatError(path.string(), "trajectory CSV", "line " + std::to_string(line_no) + ": need t,x,y,z");
     if (!(v[4] >= 0.0 && v[4] < 4294967296.0 && v[4] == std::floor(v[4])))
       throw FormatError(path.string(), "trajectory CSV",
                         "line " + std::to_string(line_no) + ": buttons must be a non-negative integer");
@@ -103,8 +97,8 @@ Trajectory Trajectory::from_csv(const std::filesystem::path& path) {
   }
 }
 
-Trajectory Trajectory::approach_retract(const Vec3& p_start, double depth, double approach_time,
-                                        double hold_time, double retract_time) {
+Trajectory Trajectory::approach_retract(const Vec3& p_start, double depth, double approach_time, double hold_time,
+                                        double retract_time) {
   require_positive("depth", depth);
   require_positive("approach_time", approach_time);
   require_non_negative("hold_time", hold_time);
@@ -131,14 +125,12 @@ Trajectory Trajectory::lateral_sweep(const Vec3& p_center, double width, double 
   return Trajectory(std::move(w));
 }
 
-Trajectory Trajectory::raster(const Vec3& p_corner, double width, double height, int lines,
-                              double line_time) {
+Trajectory Trajectory::raster(const Vec3& p_corner, double width, double height, int lines, double line_time) {
   require_positive("width", width);
   require_non_negative("height", height);
   require_positive("line_time", line_time);
   if (lines < 1) throw InvalidParameter("lines", lines, "must be >= 1");
-  if (lines > 1 && !(height > 0.0))
-    throw InvalidParameter("height", height, "must be > 0 for more than one line");
+  if (lines > 1 && !(height > 0.0)) throw InvalidParameter("height", height, "must be > 0 for more than one line");
   const double step = lines > 1 ? height / (lines - 1) : 0.0;
   // Each line takes line_time; moving to the next line takes a tenth of it.
   const double step_time = 0.1 * line_time;

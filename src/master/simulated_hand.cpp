@@ -8,8 +8,8 @@
 
 namespace telenano::master {
 
-SimulatedHand::SimulatedHand(const HandParams& hand, std::optional<Trajectory> intent,
-                             const Vec3& p0_DM, const DeviceSpec& spec)
+SimulatedHand::SimulatedHand(const HandParams& hand, std::optional<Trajectory> intent, const Vec3& p0_DM,
+                             const DeviceSpec& spec)
     : HapticDevice(spec), params_(hand), trajectory_(std::move(intent)), p0_(p0_DM) {
   require_positive("hand.mass", params_.mass);
   require_non_negative("hand.stiffness", params_.stiffness);
@@ -33,8 +33,7 @@ void SimulatedHand::set_intent(const Vec3& p_DM_intent) noexcept {
 }
 
 double SimulatedHand::energy() const noexcept {
-  return 0.5 * params_.mass * body_.v.squaredNorm() +
-         0.5 * params_.stiffness * (body_.p - intent_).squaredNorm();
+  return 0.5 * params_.mass * body_.v.squaredNorm() + 0.5 * params_.stiffness * (body_.p - intent_).squaredNorm();
 }
 
 DeviceStatus SimulatedHand::do_read(double dt, DeviceState& out) noexcept {

@@ -1,10 +1,10 @@
 #include "telenano/net/channels.hpp"
 
-#include <dds/dds.h>
-
 #include <cstring>
 #include <string>
 #include <type_traits>
+
+#include <dds/dds.h>
 
 #include "dds_check.hpp"
 #include "telenano_msgs.h"
@@ -109,7 +109,7 @@ struct Get {
   // Any fault code but "none" is the latched probe fault (the only one there is).
   void operator()(slave::SlaveFault& f, const std::uint8_t& w) const {
     f = w == static_cast<std::uint8_t>(slave::SlaveFault::kNone) ? slave::SlaveFault::kNone
-                                                                  : slave::SlaveFault::kProbeBroken;
+                                                                 : slave::SlaveFault::kProbeBroken;
   }
   template <class P, class W>
   void operator()(P& p, const W& w) const {
@@ -139,17 +139,20 @@ struct Wire<StationConfigMessage>
     : WireOf<telenano_msgs_msg_dds__StationConfig_, &telenano_msgs_msg_dds__StationConfig__desc,
              &TopicNames::slave_config, Qos::kConfig> {};
 template <>
-struct Wire<RequestMessage> : WireOf<telenano_msgs_msg_dds__StationRequest_, &telenano_msgs_msg_dds__StationRequest__desc,
-                                     &TopicNames::request, Qos::kRequest> {};
+struct Wire<RequestMessage>
+    : WireOf<telenano_msgs_msg_dds__StationRequest_, &telenano_msgs_msg_dds__StationRequest__desc, &TopicNames::request,
+             Qos::kRequest> {};
 template <>
 struct Wire<MasterStateMessage> : WireOf<telenano_msgs_msg_dds__MasterState_, &telenano_msgs_msg_dds__MasterState__desc,
                                          &TopicNames::master_state, Qos::kStream> {};
 template <>
-struct Wire<MasterConfigMessage> : WireOf<telenano_msgs_msg_dds__MasterConfig_, &telenano_msgs_msg_dds__MasterConfig__desc,
-                                          &TopicNames::master_config, Qos::kConfig> {};
+struct Wire<MasterConfigMessage>
+    : WireOf<telenano_msgs_msg_dds__MasterConfig_, &telenano_msgs_msg_dds__MasterConfig__desc,
+             &TopicNames::master_config, Qos::kConfig> {};
 template <>
-struct Wire<PointStampedMessage> : WireOf<geometry_msgs_msg_dds__PointStamped_, &geometry_msgs_msg_dds__PointStamped__desc,
-                                          &TopicNames::tip_position, Qos::kStream> {};
+struct Wire<PointStampedMessage>
+    : WireOf<geometry_msgs_msg_dds__PointStamped_, &geometry_msgs_msg_dds__PointStamped__desc,
+             &TopicNames::tip_position, Qos::kStream> {};
 template <>
 struct Wire<WrenchStampedMessage>
     : WireOf<geometry_msgs_msg_dds__WrenchStamped_, &geometry_msgs_msg_dds__WrenchStamped__desc,
@@ -162,9 +165,7 @@ dds_entity_t make_topic(Domain& domain) {
                    "dds_create_topic");
 }
 
-void on_data_available(dds_entity_t, void* arg) {
-  (*static_cast<std::function<void()>*>(arg))();
-}
+void on_data_available(dds_entity_t, void* arg) { (*static_cast<std::function<void()>*>(arg))(); }
 
 }  // namespace
 

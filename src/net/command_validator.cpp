@@ -65,7 +65,8 @@ Verdict CommandValidator::check(const CommandMessage& m, std::int64_t now_ns) no
     if (m.link.session == session_ && m.link.seq <= last_seq_) return Verdict::kStale;
     // Token bucket: max_rate_hz sustained, `burst` back to back.
     if (last_refill_ns_ != 0)
-      tokens_ = std::min(limits_.burst, tokens_ + 1e-9 * static_cast<double>(now_ns - last_refill_ns_) * limits_.max_rate_hz);
+      tokens_ =
+          std::min(limits_.burst, tokens_ + 1e-9 * static_cast<double>(now_ns - last_refill_ns_) * limits_.max_rate_hz);
     last_refill_ns_ = now_ns;
     if (tokens_ < 1.0) return Verdict::kRateLimited;
     tokens_ -= 1.0;

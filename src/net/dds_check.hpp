@@ -2,7 +2,6 @@
 #pragma once
 
 #include <dds/dds.h>
-
 #include <fmt/format.h>
 
 #include "telenano/core/error.hpp"

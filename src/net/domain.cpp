@@ -1,7 +1,6 @@
 #include "telenano/net/domain.hpp"
 
 #include <arpa/inet.h>
-#include <dds/dds.h>
 
 #include <cctype>
 #include <cstdlib>
@@ -9,11 +8,12 @@
 #include <mutex>
 #include <thread>
 
+#include <dds/dds.h>
 #include <fmt/format.h>
 
+#include "dds_check.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
-#include "dds_check.hpp"
 
 namespace telenano::net {
 
@@ -66,8 +66,7 @@ bool realtime_permitted(int priority) {
 void validate(const DomainParams& p) {
   // Cyclone maps domain d to UDP ports 7400 + 250 d + ..., which must stay below 65536.
   if (p.domain_id > 232) throw InvalidParameter("domain_id", static_cast<double>(p.domain_id), "must be in [0, 232]");
-  if (p.ns.empty() || p.ns.size() > 64)
-    throw InvalidParameter("namespace", p.ns, "must be 1 to 64 characters");
+  if (p.ns.empty() || p.ns.size() > 64) throw InvalidParameter("namespace", p.ns, "must be 1 to 64 characters");
   for (const char c : p.ns)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '/'))
       throw InvalidParameter("namespace", p.ns, "may hold only letters, digits, '_' and '/' (a ROS 2 name)");
@@ -95,9 +94,10 @@ std::string cyclone_config(const DomainParams& p) {
     // delivery queue's thread under SCHED_FIFO.
     const std::string fifo =
         fmt::format("<Scheduling><Class>realtime</Class><Priority>{}</Priority></Scheduling>", p.thread_priority);
-    threads = fmt::format("<Threads><Thread Name=\"recv\">{0}</Thread><Thread Name=\"dq.user\">{0}</Thread></Threads>"
-                          "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads></Internal>",
-                          fifo);
+    threads = fmt::format(
+        "<Threads><Thread Name=\"recv\">{0}</Thread><Thread Name=\"dq.user\">{0}</Thread></Threads>"
+        "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads></Internal>",
+        fifo);
   }
   // SPDPInterval 1 s: with multicast off a lost first announcement would
   // otherwise delay discovery by the 30 s default (a lossy link loses some).
@@ -112,13 +112,13 @@ std::string cyclone_config(const DomainParams& p) {
 
 std::string config_source(const DomainParams& p) {
   return p.use_environment && p.interfaces.empty() && p.peers.empty() && environment_config_set() ? "environment"
-                                                                                                   : "telenano";
+                                                                                                  : "telenano";
 }
 
 TopicNames topic_names(const std::string& ns) {
   const std::string b = "rt/" + ns + "/";
-  return {b + "master/stage_command", b + "master/state",      b + "master/config", b + "master/request",
-          b + "slave/state",          b + "slave/config",      b + "slave/tip_position", b + "slave/tip_wrench"};
+  return {b + "master/stage_command", b + "master/state", b + "master/config",      b + "master/request",
+          b + "slave/state",          b + "slave/config", b + "slave/tip_position", b + "slave/tip_wrench"};
 }
 
 Domain::Domain(const DomainParams& params) : params_(params) {

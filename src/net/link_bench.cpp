@@ -242,7 +242,8 @@ LinkBenchResult run_link_bench(const LinkBenchParams& p) {
   result.have_station = read_report(child.fd, report);
   waitpid(child.pid, nullptr, 0);
   child.pid = 0;
-  if (result.have_station && !report.ok) throw Error(std::string("bench net: the slave station failed: ") + report.error);
+  if (result.have_station && !report.ok)
+    throw Error(std::string("bench net: the slave station failed: ") + report.error);
   result.station = report.station;
 
   result.link = remote.link().snapshot();

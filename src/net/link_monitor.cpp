@@ -55,7 +55,8 @@ bool LinkMonitor::check(std::int64_t now_ns) noexcept {
   if (last != 0 && now_ns - last > timeout_ns_) {
     bool expected = true;
     if (up_.compare_exchange_strong(expected, false, std::memory_order_acq_rel))
-      (ending_.exchange(false, std::memory_order_acq_rel) ? closes_ : link_losses_).fetch_add(1, std::memory_order_relaxed);
+      (ending_.exchange(false, std::memory_order_acq_rel) ? closes_ : link_losses_)
+          .fetch_add(1, std::memory_order_relaxed);
     return false;
   }
   return up_.load(std::memory_order_acquire);

@@ -162,7 +162,7 @@ void RemoteSlave::run() noexcept {
   const std::int64_t period = std::llround(1e9 / params_.rate_hz);
   const std::int64_t lead = std::llround(params_.lead * 1e9);
   const std::int64_t poll = std::llround(params_.poll * 1e9);
-  std::uint64_t seq = 0;          // of the command stream
+  std::uint64_t seq = 0;  // of the command stream
   std::uint64_t request_seq = 0;
   std::uint64_t last_count = 0;
   std::int64_t last_produced = 0;

@@ -58,7 +58,8 @@ SlaveStation::SlaveStation(Domain& domain, const SlaveStationParams& params)
       session_(new_session_id()),
       scan_(runtime::load_stack_scan(params.stack, &format_)),
       period_(1.0 / params.stack.session.rate_hz),
-      validator_(limits_for(params, runtime::stack_afm_parameters(params.stack, runtime::stack_start(params.stack, scan_)))),
+      validator_(
+          limits_for(params, runtime::stack_afm_parameters(params.stack, runtime::stack_start(params.stack, scan_)))),
       monitor_(params.link) {
   const Vec3 start = runtime::stack_start(params_.stack, scan_);
   const slave::SimulatedAfmParameters ap = runtime::stack_afm_parameters(params_.stack, start);
@@ -169,8 +170,8 @@ void SlaveStation::fill_state(StateMessage& s) noexcept {
   s.peak_force = st.peak_force;
   s.indenting = afm_->indentation(s.indentation);
   s.holding = holding_;
-  s.setpoint_age = have_command_ ? static_cast<double>(tick_ - last_valid_tick_) * period_
-                                 : static_cast<double>(tick_) * period_;
+  s.setpoint_age =
+      have_command_ ? static_cast<double>(tick_ - last_valid_tick_) * period_ : static_cast<double>(tick_) * period_;
   const ValidatorCounts c = validator_.counts();
   s.commands_accepted = c.accepted;
   s.commands_rejected = c.rejected();
@@ -205,7 +206,8 @@ void SlaveStation::tick() noexcept {
     hold_start_p_ = afm_->reading().p_ST;
     (release_pending_ ? releases_ : holds_).fetch_add(1, std::memory_order_relaxed);
     release_pending_ = false;
-  } else if (!hold && holding_ && holds_.load(std::memory_order_relaxed) + releases_.load(std::memory_order_relaxed) > 0) {
+  } else if (!hold && holding_ &&
+             holds_.load(std::memory_order_relaxed) + releases_.load(std::memory_order_relaxed) > 0) {
     resumes_.fetch_add(1, std::memory_order_relaxed);
   }
   holding_ = hold;

@@ -15,8 +15,7 @@ Cantilever::Cantilever(const CantileverParameters& params) : p_(params) {
   require_positive("tip_height", p_.tip_height);
   // The tilt is an angle between the beam and the sample plane; pi/2 would
   // be a beam standing on its tip.
-  if (!(p_.tilt >= 0.0 && p_.tilt < 0.5 * kPi))
-    throw InvalidParameter("tilt", p_.tilt, "must lie in [0, pi/2) rad");
+  if (!(p_.tilt >= 0.0 && p_.tilt < 0.5 * kPi)) throw InvalidParameter("tilt", p_.tilt, "must lie in [0, pi/2) rad");
   require_open_interval("poisson", p_.poisson, -1.0, 0.5);
   if (p_.youngs_modulus) require_positive("youngs_modulus", *p_.youngs_modulus);
   if (p_.yield_strength) require_positive("yield_strength", *p_.yield_strength);

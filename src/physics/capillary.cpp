@@ -17,8 +17,8 @@ CapillarySpherePlane::CapillarySpherePlane(const CapillaryParameters& params) : 
   require_positive("surface_tension", p_.surface_tension);
   require_positive("molar_volume", p_.molar_volume);
   require_positive("temperature", p_.temperature);
-  kelvin_radius_ = p_.surface_tension * p_.molar_volume /
-                   (kGasConstant * p_.temperature * std::log(p_.relative_humidity));
+  kelvin_radius_ =
+      p_.surface_tension * p_.molar_volume / (kGasConstant * p_.temperature * std::log(p_.relative_humidity));
   max_gap_ = 2.0 * std::fabs(kelvin_radius_) * std::cos(p_.contact_angle);
 }
 

@@ -8,8 +8,7 @@
 
 namespace telenano::physics {
 
-double reduced_modulus(const ElasticBody& body1, const ElasticBody& body2, const char* name1,
-                       const char* name2) {
+double reduced_modulus(const ElasticBody& body1, const ElasticBody& body2, const char* name1, const char* name2) {
   const std::string n1(name1);
   const std::string n2(name2);
   const double e1 = require_positive(n1 + ".E", body1.youngs_modulus);
@@ -38,9 +37,7 @@ double hertz_load(double indentation, double radius, double K) noexcept {
   return indentation > 0.0 ? K * std::sqrt(radius) * indentation * std::sqrt(indentation) : 0.0;
 }
 
-double dmt_contact_radius_bar(double load_bar) noexcept {
-  return load_bar > -2.0 ? std::cbrt(load_bar + 2.0) : 0.0;
-}
+double dmt_contact_radius_bar(double load_bar) noexcept { return load_bar > -2.0 ? std::cbrt(load_bar + 2.0) : 0.0; }
 
 double dmt_force_bar(double indentation_bar, double h0_bar) noexcept {
   if (indentation_bar >= 0.0) return indentation_bar * std::sqrt(indentation_bar) - 2.0;
@@ -54,8 +51,7 @@ double jkr_load_bar(double contact_radius_bar) noexcept {
 }
 
 double jkr_indentation_bar(double contact_radius_bar) noexcept {
-  return contact_radius_bar * contact_radius_bar -
-         2.0 / 3.0 * std::sqrt(6.0 * contact_radius_bar);
+  return contact_radius_bar * contact_radius_bar - 2.0 / 3.0 * std::sqrt(6.0 * contact_radius_bar);
 }
 
 double jkr_contact_radius_bar(double load_bar) noexcept {

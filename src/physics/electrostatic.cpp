@@ -19,8 +19,7 @@ double ElectrostaticSpherePlane::force(double gap) const noexcept {
   if (std::isnan(gap)) return 0.0;
   const double d = gap > p_.min_gap ? gap : p_.min_gap;
   const double u = p_.voltage - p_.contact_potential;
-  return -kPi * kVacuumPermittivity * p_.relative_permittivity * p_.radius * p_.radius * u * u /
-         (d * (d + p_.radius));
+  return -kPi * kVacuumPermittivity * p_.relative_permittivity * p_.radius * p_.radius * u * u / (d * (d + p_.radius));
 }
 
 }  // namespace telenano::physics

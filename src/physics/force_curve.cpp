@@ -7,8 +7,8 @@
 
 namespace telenano::physics {
 
-std::vector<ForceCurveSample> approach_retract(const MaugisDugdaleContact& model, double start,
-                                               double end, std::size_t points) {
+std::vector<ForceCurveSample> approach_retract(const MaugisDugdaleContact& model, double start, double end,
+                                               std::size_t points) {
   require_finite("start", start);
   require_finite("end", end);
   if (!(end < start)) throw InvalidParameter("end", end, "must be below start");

@@ -17,8 +17,7 @@ double shear_strength_friction(double shear_strength, double contact_radius) noe
   return shear_strength * kPi * contact_radius * contact_radius;
 }
 
-void friction_vector(double magnitude, double vx, double vy, double stick_speed, double& fx,
-                     double& fy) noexcept {
+void friction_vector(double magnitude, double vx, double vy, double stick_speed, double& fx, double& fy) noexcept {
   const double speed = std::hypot(vx, vy);
   if (!(speed > stick_speed) || !std::isfinite(speed) || !std::isfinite(magnitude)) {
     fx = 0.0;

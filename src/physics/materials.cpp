@@ -39,15 +39,13 @@ namespace {
 // [GraA]  Graphite Hamaker constant ~2.4e-19 J across vacuum (Lifshitz estimates,
 //         cf. Dagastine et al., J. Colloid Interface Sci. 231 (2000)); approximate.
 constexpr std::array<Material, 7> kMaterials{{
-    {"Si", "single-crystal silicon, [110] direction [Hop10, Pet82, Isr11, CRC]", 169e9, 0.28, 2329.0,
-     1.9e-19, 7.0e9},
-    {"Si3N4", "silicon nitride film, as on AFM probes [SiN, Pet82, Ber97, CRC]", 290e9, 0.27, 3170.0,
-     1.7e-19, 14.0e9},
+    {"Si", "single-crystal silicon, [110] direction [Hop10, Pet82, Isr11, CRC]", 169e9, 0.28, 2329.0, 1.9e-19, 7.0e9},
+    {"Si3N4", "silicon nitride film, as on AFM probes [SiN, Pet82, Ber97, CRC]", 290e9, 0.27, 3170.0, 1.7e-19, 14.0e9},
     {"SiO2", "fused silica / thermal oxide [Fused, Pet82, Ber97]", 72.7e9, 0.16, 2201.0, 6.5e-20, 8.4e9},
-    {"mica", "muscovite mica, normal to the cleavage plane [MG93, Ber97, CRC]", 61e9, 0.25, 2830.0,
-     1.0e-19, std::nullopt},
-    {"HOPG", "highly oriented pyrolytic graphite, normal to the basal plane [Bla70, GraA, CRC]",
-     36.5e9, 0.25, 2260.0, 2.4e-19, std::nullopt},
+    {"mica", "muscovite mica, normal to the cleavage plane [MG93, Ber97, CRC]", 61e9, 0.25, 2830.0, 1.0e-19,
+     std::nullopt},
+    {"HOPG", "highly oriented pyrolytic graphite, normal to the basal plane [Bla70, GraA, CRC]", 36.5e9, 0.25, 2260.0,
+     2.4e-19, std::nullopt},
     {"Au", "polycrystalline gold [CRC, Isr11]", 79e9, 0.42, 19300.0, 4.0e-19, std::nullopt},
     {"polystyrene", "glassy polystyrene [PS, Isr11, CRC]", 3.2e9, 0.34, 1050.0, 6.5e-20, std::nullopt},
 }};

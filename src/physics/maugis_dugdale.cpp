@@ -28,9 +28,7 @@ double tan_minus_theta(double theta, double tan_theta) noexcept {
   if (theta >= 0.05) return tan_theta - theta;
   const double t2 = theta * theta;
   return theta * t2 *
-         (1.0 / 3.0 +
-          t2 * (2.0 / 15.0 +
-                t2 * (17.0 / 315.0 + t2 * (62.0 / 2835.0 + t2 * (1382.0 / 155925.0)))));
+         (1.0 / 3.0 + t2 * (2.0 / 15.0 + t2 * (17.0 / 315.0 + t2 * (62.0 / 2835.0 + t2 * (1382.0 / 155925.0)))));
 }
 
 BranchEval eval_branch(double lambda, double theta) noexcept {
@@ -82,14 +80,16 @@ constexpr double kFastStep = 1e-7;
 // (both Deltabar and Pbar on their stable parts), by safeguarded Newton:
 // Newton steps, bisection whenever a step would leave the bracket.
 template <class Value>
-double solve_decreasing(double lambda, double target, double lo, double hi, double theta,
-                        Value value) noexcept {
+double solve_decreasing(double lambda, double target, double lo, double hi, double theta, Value value) noexcept {
   for (int it = 0; it < 200; ++it) {
     const BranchEval e = eval_branch(lambda, theta);
     double f = 0.0, df = 0.0;
     value(e, f, df);
     f -= target;
-    if (f > 0.0) lo = theta; else hi = theta;
+    if (f > 0.0)
+      lo = theta;
+    else
+      hi = theta;
     double next = (df != 0.0) ? theta - f / df : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (std::fabs(next - theta) <= 1e-15 * theta || hi - lo <= 1e-16 * hi) return next;
@@ -112,15 +112,17 @@ template <class G>
 double bisect_sign(double lo, double hi, G g) {
   for (int it = 0; it < 200 && hi - lo > 1e-17 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
-    if (g(mid) < 0.0) lo = mid; else hi = mid;
+    if (g(mid) < 0.0)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
 
 }  // namespace
 
-MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes)
-    : lambda_(require_positive("lambda", lambda)) {
+MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes) : lambda_(require_positive("lambda", lambda)) {
   // Beyond these the double-precision parametrisation degrades (theta or
   // pi/2 - theta approach 1e-12); DMT and JKR are then exact to < 1e-7.
   if (lambda_ < 1e-6 || lambda_ > 1e5)
@@ -172,8 +174,7 @@ MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes)
     if (!(dD(theta_floor) < 0.0))
       throw Error("MaugisDugdale: jump-off not bracketed for lambda = " + std::to_string(lambda_));
     // Right at the transition (Cstar = C_junction) the fold sits at the junction.
-    theta_start_ = dD(kThetaProbe) > 0.0 ? bisect_sign(theta_floor, kThetaProbe, dD)
-                                            : kThetaJunction;
+    theta_start_ = dD(kThetaProbe) > 0.0 ? bisect_sign(theta_floor, kThetaProbe, dD) : kThetaJunction;
     const BranchEval e = eval_branch(lambda_, theta_start_);
     pts_.delta_off = e.delta;
     pts_.P_off = e.P;
@@ -188,8 +189,7 @@ MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes)
     lo *= 0.5;
     if (lo < 1e-300) throw Error("MaugisDugdale: indentation range not bracketed");
   }
-  theta_low_ = solve_decreasing(lambda_, delta_cap_, lo, theta_start_, 0.5 * (lo + theta_start_),
-                                delta_value);
+  theta_low_ = solve_decreasing(lambda_, delta_cap_, lo, theta_start_, 0.5 * (lo + theta_start_), delta_value);
 
   // Table of theta over u = q/(q + q0) on [0, u_max], q = sqrt(Deltabar - delta_start).
   const double u_max = kQMax / (kQMax + kQ0);
@@ -199,8 +199,8 @@ MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes)
   auto exact_theta = [&](double u) {
     const double q = kQ0 * u / (1.0 - u);
     if (q <= 0.0) return theta_start_;
-    return solve_decreasing(lambda_, delta_start_ + q * q, theta_low_, theta_start_,
-                            0.5 * (theta_low_ + theta_start_), delta_value);
+    return solve_decreasing(lambda_, delta_start_ + q * q, theta_low_, theta_start_, 0.5 * (theta_low_ + theta_start_),
+                            delta_value);
   };
   for (std::size_t i = 0; i < table_nodes; ++i) {
     const double u = u_step_ * static_cast<double>(i);
@@ -235,7 +235,9 @@ MaugisDugdale::MaugisDugdale(double lambda, std::size_t table_nodes)
   }
   // Near the transition lambda (between 0.9 and 1: fold at the junction) the table is
   // coarser there and the Newton fallback of contact_fast() does more work.
-  if (!(table_error_ < 0.1)) throw Error("MaugisDugdale: starting-guess table inaccurate: " + std::to_string(table_error_) + " lambda " + std::to_string(lambda_));
+  if (!(table_error_ < 0.1))
+    throw Error("MaugisDugdale: starting-guess table inaccurate: " + std::to_string(table_error_) + " lambda " +
+                std::to_string(lambda_));
 
   // Jump-in at Deltabar = -h0: the attached point there.
   pts_.delta_in = -h0_;
@@ -255,12 +257,10 @@ MdBranchPoint MaugisDugdale::solve_load(double load_bar) const {
   require_finite("load", load_bar);
   if (load_bar < pts_.P_c)
     throw InvalidParameter("load", load_bar,
-                           "is below the pull-off load " + std::to_string(pts_.P_c) +
-                               " (the sphere has separated)");
+                           "is below the pull-off load " + std::to_string(pts_.P_c) + " (the sphere has separated)");
   const double theta_c = std::acos(1.0 / pts_.m_c);
   const double lo = theta_low_;
-  if (eval_branch(lambda_, lo).P < load_bar)
-    throw InvalidParameter("load", load_bar, "is beyond the model's range");
+  if (eval_branch(lambda_, lo).P < load_bar) throw InvalidParameter("load", load_bar, "is beyond the model's range");
   const double th = solve_decreasing(lambda_, load_bar, lo, theta_c, 0.5 * (lo + theta_c), load_value);
   const BranchEval e = eval_branch(lambda_, th);
   return {e.A, e.P, e.delta, e.m};
@@ -279,8 +279,7 @@ double MaugisDugdale::table_theta(double delta_bar) const noexcept {
   const double h10 = t3 - 2.0 * t2 + t;
   const double h01 = -2.0 * t3 + 3.0 * t2;
   const double h11 = t3 - t2;
-  return h00 * theta_[k] + h10 * u_step_ * dtheta_[k] + h01 * theta_[k + 1] +
-         h11 * u_step_ * dtheta_[k + 1];
+  return h00 * theta_[k] + h10 * u_step_ * dtheta_[k] + h01 * theta_[k + 1] + h11 * u_step_ * dtheta_[k + 1];
 }
 
 MdDisplacementPoint MaugisDugdale::noncontact_point(double delta_bar) const noexcept {
@@ -317,8 +316,8 @@ MdDisplacementPoint MaugisDugdale::contact_fast(double delta_bar) const noexcept
 }
 
 MdDisplacementPoint MaugisDugdale::contact_newton(double delta_bar) const noexcept {
-  const double th = solve_decreasing(lambda_, delta_bar, theta_low_, theta_start_,
-                                     0.5 * (theta_low_ + theta_start_), delta_value);
+  const double th =
+      solve_decreasing(lambda_, delta_bar, theta_low_, theta_start_, 0.5 * (theta_low_ + theta_start_), delta_value);
   const BranchEval e = eval_branch(lambda_, th);
   MdDisplacementPoint p;
   p.P = e.P;
@@ -348,11 +347,15 @@ MdDisplacementPoint MaugisDugdale::evaluate(double delta_bar, MdContactState& st
     delta_bar = delta_cap_;
   }
   const bool was = state.attached;
-  if (!state.attached && delta_bar >= pts_.delta_in) state.attached = true;       // jump in
-  else if (state.attached && delta_bar < pts_.delta_off) state.attached = false;  // jump off
+  if (!state.attached && delta_bar >= pts_.delta_in)
+    state.attached = true;  // jump in
+  else if (state.attached && delta_bar < pts_.delta_off)
+    state.attached = false;  // jump off
   if (state.attached) {
-    if (pts_.off_on_noncontact && delta_bar < delta_start_) p = noncontact_point(delta_bar);
-    else p = Fast ? contact_fast(delta_bar) : contact_newton(delta_bar);
+    if (pts_.off_on_noncontact && delta_bar < delta_start_)
+      p = noncontact_point(delta_bar);
+    else
+      p = Fast ? contact_fast(delta_bar) : contact_newton(delta_bar);
   }
   p.attached = state.attached;
   p.jumped = state.attached != was;
@@ -383,8 +386,7 @@ double resolve_sigma0(const MaugisDugdaleParameters& p) {
   require_positive("work_of_adhesion", p.work_of_adhesion);
   const bool has_sigma = p.sigma0 != 0.0;
   const bool has_z0 = p.z0 != 0.0;
-  if (has_sigma == has_z0)
-    throw InvalidParameter("sigma0", p.sigma0, "give exactly one of sigma0 and z0");
+  if (has_sigma == has_z0) throw InvalidParameter("sigma0", p.sigma0, "give exactly one of sigma0 and z0");
   if (has_sigma) return require_positive("sigma0", p.sigma0);
   return lennard_jones_dugdale_stress(p.work_of_adhesion, require_positive("z0", p.z0));
 }

@@ -14,7 +14,7 @@ std::size_t DurationHistogram::bin_of(std::uint64_t ns) noexcept {
   // Below 2 kSub every nanosecond has its own bin; above, an octave
   // [2^e, 2^(e+1)) is cut into kSub equal bins.
   if (ns < 2 * kSub) return static_cast<std::size_t>(ns);
-  const int e = static_cast<int>(std::bit_width(ns)) - 1;  // >= kSubBits + 1
+  const int e = static_cast<int>(std::bit_width(ns)) - 1;   // >= kSubBits + 1
   const std::uint64_t sub = (ns >> (e - kSubBits)) - kSub;  // in [0, kSub)
   const std::size_t bin = static_cast<std::size_t>((e - kSubBits + 1) * kSub + sub);
   return std::min(bin, kBins - 1);

@@ -165,7 +165,8 @@ class Writer {
     check(space.get(), std::string("dataspace ") + name);
     H5Id set(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
     check(set.get(), std::string("dataset ") + name);
-    if (rows > 0) check_status(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("write ") + name);
+    if (rows > 0)
+      check_status(H5Dwrite(set.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), std::string("write ") + name);
     if (unit != nullptr) string_attribute(set.get(), "unit", unit);
   }
 
@@ -197,8 +198,10 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
   {
     H5Id g(H5Gcreate2(w.file(), "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     w.check(g.get(), "group /samples");
-    w.column<double>(g.get(), "t", H5T_NATIVE_DOUBLE, rec.samples, [](const LoopSample& s) { return s.t; }, "s");
-    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.samples, [](const LoopSample& s) { return s.tick; });
+    w.column<double>(
+        g.get(), "t", H5T_NATIVE_DOUBLE, rec.samples, [](const LoopSample& s) { return s.t; }, "s");
+    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.samples,
+                            [](const LoopSample& s) { return s.tick; });
     std::vector<double> mat(3 * n);
     for (const auto& v : kVectors) {
       for (std::size_t i = 0; i < n; ++i)
@@ -218,9 +221,12 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
     const std::size_t m = rec.events.size();
     H5Id g(H5Gcreate2(w.file(), "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     w.check(g.get(), "group /events");
-    w.column<double>(g.get(), "t", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.t; }, "s");
-    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.events, [](const EventRecord& e) { return e.tick; });
-    w.column<std::uint32_t>(g.get(), "code", H5T_NATIVE_UINT32, rec.events, [](const EventRecord& e) { return e.code; });
+    w.column<double>(
+        g.get(), "t", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.t; }, "s");
+    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.events,
+                            [](const EventRecord& e) { return e.tick; });
+    w.column<std::uint32_t>(g.get(), "code", H5T_NATIVE_UINT32, rec.events,
+                            [](const EventRecord& e) { return e.code; });
     w.column<double>(g.get(), "value", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.value; });
     H5Id type(H5Tcopy(H5T_C_S1), H5Tclose);
     w.check_status(H5Tset_size(type.get(), sizeof(EventRecord::text)), "text type");

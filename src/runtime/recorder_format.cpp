@@ -64,14 +64,16 @@ FileHeader decode_header(const unsigned char* h, std::size_t size, const std::st
   FileHeader fh;
   fh.version = detail::get<std::uint32_t>(h, hd::kVersionAt);
   if (fh.version != kVersion)
-    throw FormatError(file, kFormat, "version " + std::to_string(fh.version) + " at offset 8 is not supported (expected 1)");
+    throw FormatError(file, kFormat,
+                      "version " + std::to_string(fh.version) + " at offset 8 is not supported (expected 1)");
   const auto header_size = detail::get<std::uint32_t>(h, hd::kHeaderSizeAt);
   const auto sample_size = detail::get<std::uint32_t>(h, hd::kSampleSizeAt);
   const auto event_size = detail::get<std::uint32_t>(h, hd::kEventSizeAt);
   if (header_size != kHeaderSize || sample_size != sizeof(LoopSample) || event_size != sizeof(EventRecord))
     throw FormatError(file, kFormat,
-                      "record sizes (header " + std::to_string(header_size) + ", sample " + std::to_string(sample_size) +
-                          ", event " + std::to_string(event_size) + ") do not match this build");
+                      "record sizes (header " + std::to_string(header_size) + ", sample " +
+                          std::to_string(sample_size) + ", event " + std::to_string(event_size) +
+                          ") do not match this build");
   fh.sample_rate = detail::get<double>(h, hd::kSampleRateAt);
   fh.created_unix_ns = detail::get<std::int64_t>(h, hd::kCreatedAt);
   const char* desc = reinterpret_cast<const char*>(h + hd::kDescriptionAt);

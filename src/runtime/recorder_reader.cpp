@@ -68,7 +68,8 @@ Recording read_recording(const std::filesystem::path& path) {
       break;
     }
     if (count == 0 || first != expected_first) {
-      fail("records not contiguous (first " + std::to_string(first) + ", expected " + std::to_string(expected_first) + ")");
+      fail("records not contiguous (first " + std::to_string(first) + ", expected " + std::to_string(expected_first) +
+           ")");
       break;
     }
     const std::size_t payload = static_cast<std::size_t>(count) * record_size;

@@ -35,10 +35,8 @@ void validate(const SessionParams& p) {
     throw InvalidParameter("cpu", static_cast<double>(p.cpu), "must be a CPU number, kLastCpu or kNoPinning");
   if (!(std::isfinite(p.duration) && p.duration >= 0.0))
     throw InvalidParameter("duration", p.duration, "must be finite and >= 0 s");
-  if (p.command_capacity == 0)
-    throw InvalidParameter("command_capacity", 0.0, "must be >= 1");
-  if (p.deformation_capacity == 0)
-    throw InvalidParameter("deformation_capacity", 0.0, "must be >= 1");
+  if (p.command_capacity == 0) throw InvalidParameter("command_capacity", 0.0, "must be >= 1");
+  if (p.deformation_capacity == 0) throw InvalidParameter("deformation_capacity", 0.0, "must be >= 1");
 }
 
 namespace {
@@ -112,8 +110,7 @@ void Session::tick() noexcept {
   // The recorder the control thread attached or asked to detach.
   Recorder* const wanted = recorder_.load(std::memory_order_acquire);
   if (detach_requested_.load(std::memory_order_acquire)) {
-    if (recorder_in_use_ != nullptr)
-      (void)recorder_in_use_->push_event(make_event(t, tick_, EventCode::kSessionStop));
+    if (recorder_in_use_ != nullptr) (void)recorder_in_use_->push_event(make_event(t, tick_, EventCode::kSessionStop));
     recorder_in_use_ = nullptr;
     detach_requested_.store(false, std::memory_order_relaxed);
     recorder_.store(nullptr, std::memory_order_release);
@@ -172,8 +169,8 @@ void Session::publish(double t, const master::DeviceState& device, master::Devic
     const bool engaged = status == control::ControlStatus::kOk;
     const bool was_engaged = last_status_ == control::ControlStatus::kOk;
     if (engaged != was_engaged)
-      (void)recorder_in_use_->push_event(make_event(t, tick_, engaged ? EventCode::kEngaged : EventCode::kDisengaged,
-                                                    static_cast<double>(status)));
+      (void)recorder_in_use_->push_event(
+          make_event(t, tick_, engaged ? EventCode::kEngaged : EventCode::kDisengaged, static_cast<double>(status)));
     if ((out.flags & control::flags::kDeviceTimeout) != 0 && status != last_status_)
       (void)recorder_in_use_->push_event(make_event(t, tick_, EventCode::kWatchdog));
   }

@@ -130,7 +130,8 @@ slave::SimulatedAfmParameters stack_afm_parameters(const StackConfig& config, co
   // The stage servo closes at twice the stage resonance (6 kHz in z): its
   // substep must stay near 10 us whatever the haptic rate, so the substep
   // count follows the rate (100 at 1 kHz, 10 at 10 kHz).
-  ap.substeps = std::max(ap.substeps, static_cast<int>(std::ceil(1.0 / (config.session.rate_hz * config.max_substep) - 1e-9)));
+  ap.substeps =
+      std::max(ap.substeps, static_cast<int>(std::ceil(1.0 / (config.session.rate_hz * config.max_substep) - 1e-9)));
   ap.stage.coarse.position =
       config.start == StartPoint::kGiven ? start : Vec3(start.x(), start.y(), start.z() + config.start_clearance);
   return ap;
@@ -144,8 +145,8 @@ TeleopStack::TeleopStack(const StackConfig& config) : config_(config) {
   virtual_ = dynamic_cast<master::VirtualDevice*>(device_.get());
   device_->open();
   device_->calibrate();
-  controller_ = std::make_unique<control::BilateralController>(stack_controller_params(config, device_->spec()),
-                                                                device_->spec());
+  controller_ =
+      std::make_unique<control::BilateralController>(stack_controller_params(config, device_->spec()), device_->spec());
 
   const slave::SimulatedAfmParameters ap = stack_afm_parameters(config, start_);
   if (config.plastic_marks) {

@@ -85,8 +85,8 @@ ForceAt AdhesiveContact::settle(double g0, double c, ContactOutput& s, ContactWa
   // Walks the branch of the current state from g; false when it ends first.
   auto walk = [&](bool same_state, double lo, double hi) {
     const Branch branch(*this, attached, meniscus);
-    const StableRootOptions o{g0, c, lo, hi, same_state ? &kept : nullptr, w.slope, w.force_curvature,
-                              w.force_curvature_known};
+    const StableRootOptions o{
+        g0, c, lo, hi, same_state ? &kept : nullptr, w.slope, w.force_curvature, w.force_curvature_known};
     const StableRoot r = find_stable_root(branch, g, o);
     counters.force_evaluations += static_cast<std::uint64_t>(r.evaluations);
     if (!r.converged) ++counters.solver_failures;
@@ -133,8 +133,8 @@ ForceAt AdhesiveContact::settle(double g0, double c, ContactOutput& s, ContactWa
   s.jumped_off = !attached && s.md.attached;
   // The force's curvature from this equilibrium and the last one on the
   // same branch (a difference of exact slopes; kept when the gap barely moved).
-  const bool same_branch = w.have_force && attached == s.md.attached && meniscus == s.meniscus &&
-                           fg.slope_known && w.force_slope_known;
+  const bool same_branch =
+      w.have_force && attached == s.md.attached && meniscus == s.meniscus && fg.slope_known && w.force_slope_known;
   if (!same_branch) {
     w.force_curvature_known = false;
   } else if (std::abs(g - s.gap) > kCurvatureBaseline) {
@@ -158,8 +158,8 @@ Vec3 AdhesiveContact::friction(const Vec3& v_S, const Vec3& n, double fn, bool a
     const Vec3 vt = v_S - v_S.dot(n) * n;
     const double speed = vt.norm();
     if (speed > 0.0) {
-      const double mag = physics::amontons_friction(p_.friction_coefficient, fn, adhesion_) *
-                         std::min(1.0, speed / p_.stick_speed);
+      const double mag =
+          physics::amontons_friction(p_.friction_coefficient, fn, adhesion_) * std::min(1.0, speed / p_.stick_speed);
       ft = -mag / speed * vt;
     }
   }

@@ -111,9 +111,9 @@ PiezoStageState PiezoStage::make_state(const Vec3& p_fine) const noexcept {
   PiezoStageState s;
   for (std::size_t a = 0; a < 3; ++a) {
     const PiezoAxisParameters& ax = p_.axes[a];
-    const double p = std::clamp(std::isfinite(p_fine[static_cast<Eigen::Index>(a)])
-                                    ? p_fine[static_cast<Eigen::Index>(a)] : 0.0,
-                                ax.travel_min, ax.travel_max);
+    const double p =
+        std::clamp(std::isfinite(p_fine[static_cast<Eigen::Index>(a)]) ? p_fine[static_cast<Eigen::Index>(a)] : 0.0,
+                   ax.travel_min, ax.travel_max);
     PiezoAxisState& st = s.axes[a];
     // At rest at q with a fresh loop (h = 0) and settled creep: every
     // element at gamma e0, so q = e0 (1 + decades gamma) and nothing creeps.

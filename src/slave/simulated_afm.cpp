@@ -14,7 +14,8 @@ namespace {
 
 const surface::HeightMap& checked_map(const surface::HeightMap& map) {
   map.validate("surface");
-  if (map.xy_unit != "m") throw InvalidParameter("surface.xy_unit", map.xy_unit, "must be \"m\" (topography in metres)");
+  if (map.xy_unit != "m")
+    throw InvalidParameter("surface.xy_unit", map.xy_unit, "must be \"m\" (topography in metres)");
   if (map.z_unit != "m") throw InvalidParameter("surface.z_unit", map.z_unit, "must be \"m\" (topography in metres)");
   return map;
 }
@@ -248,8 +249,7 @@ void SimulatedAfm::substep(double h) noexcept {
     normal_deflection = interaction_.normal_deflection(tip_.output.f_T_S);
   }
   // 5. Sensing and protection.
-  const BridgeReading br =
-      sensor_.measure(normal_deflection, interaction_.lateral_deflection(tip_.output.f_T_S), rng_);
+  const BridgeReading br = sensor_.measure(normal_deflection, interaction_.lateral_deflection(tip_.output.f_T_S), rng_);
   if (br.saturated) {
     status_.flags |= status_flags::kSensorSaturated;
     ++status_.warnings.sensor_saturations;

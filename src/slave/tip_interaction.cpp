@@ -18,8 +18,9 @@ TipInteraction::TipInteraction(const TipInteractionParameters& params, const phy
   n_b_ = Vec3(std::sin(th), 0.0, -std::cos(th));
   const Vec3 a_b(std::cos(th), 0.0, std::sin(th));
   const Vec3 e_y(0.0, 1.0, 0.0);
-  C_ = n_b_ * n_b_.transpose() / cantilever.kz() + (n_b_ * a_b.transpose() + a_b * n_b_.transpose()) / cantilever.kxz() +
-       a_b * a_b.transpose() / cantilever.kx() + e_y * e_y.transpose() * (1.0 / cantilever.k_phi() + 1.0 / cantilever.ky());
+  C_ = n_b_ * n_b_.transpose() / cantilever.kz() +
+       (n_b_ * a_b.transpose() + a_b * n_b_.transpose()) / cantilever.kxz() + a_b * a_b.transpose() / cantilever.kx() +
+       e_y * e_y.transpose() * (1.0 / cantilever.k_phi() + 1.0 / cantilever.ky());
   const Vec3 Cn_b = C_ * n_b_;
   phi_ = cantilever.kz() * Cn_b;
   D_ = C_ - cantilever.kz() * Cn_b * Cn_b.transpose();
@@ -30,8 +31,8 @@ void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const 
   solve(map, b_S, v_S, C_, Vec3::Zero(), s);
 }
 
-void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S,
-                          const TipCoupling& coupling, TipInteractionState& s) const noexcept {
+void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const TipCoupling& coupling,
+                          TipInteractionState& s) const noexcept {
   if (!coupling.p_BT_free_S.allFinite() || !coupling.compliance.allFinite()) {
     s.output.jumped_in = s.output.jumped_off = false;
     ++s.counters.non_finite_inputs;

@@ -1,15 +1,16 @@
 #include "telenano/surface/gwyddion_bridge.hpp"
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <fcntl.h>
 #include <fstream>
 #include <iterator>
-#include <spawn.h>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 #include <fmt/format.h>
@@ -66,7 +67,8 @@ SurfaceFile read_via_gwyddion(const std::filesystem::path& path) {
   ScratchDir scratch;
   {
     std::string tmpl = (std::filesystem::temp_directory_path() / "telenano-gwy-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) throw FileError(in, fmt::format("cannot create a scratch folder: {}", std::strerror(errno)));
+    if (::mkdtemp(tmpl.data()) == nullptr)
+      throw FileError(in, fmt::format("cannot create a scratch folder: {}", std::strerror(errno)));
     scratch.path = tmpl;
   }
   const std::string out = (scratch.path / "converted.gwy").string();
@@ -109,9 +111,10 @@ SurfaceFile read_via_gwyddion(const std::filesystem::path& path) {
   };
   const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
   if (!ok || !std::filesystem::exists(out)) {
-    throw FileError(in, fmt::format("gwyddion could not convert it ({}): {}",
-                                    WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)) : std::string("killed"),
-                                    tail_of_log()));
+    throw FileError(in,
+                    fmt::format("gwyddion could not convert it ({}): {}",
+                                WIFEXITED(status) ? fmt::format("exit {}", WEXITSTATUS(status)) : std::string("killed"),
+                                tail_of_log()));
   }
   SurfaceFile f = read_gwy_file(out);
   f.format = "gwyddion:gwy";

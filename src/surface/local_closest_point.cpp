@@ -43,8 +43,7 @@ void newton_step(const SurfaceCurvatureSample& sm, double x, double y, const Vec
 }  // namespace
 
 LocalClosestPoint local_closest_point_to_sphere(const HeightMap& map, const Vec3& centre, double R,
-                                                const LocalSearchOptions& options,
-                                                ClosestPointWarmStart& s) noexcept {
+                                                const LocalSearchOptions& options, ClosestPointWarmStart& s) noexcept {
   LocalClosestPoint out;
   const double xmax = map.xreal, ymax = map.yreal;
   const double pixel = std::min(map.dx(), map.dy());

@@ -99,7 +99,8 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
       } else if (r.ec != std::errc() || (r.ptr < e && !is_blank(*r.ptr))) {
         std::size_t j = i;
         while (j < line.size() && !is_blank(line[j])) ++j;
-        fail(fmt::format("line {}: '{}' is not a number", line_no, sanitize_text(line.substr(i, std::min<std::size_t>(j - i, 40)))));
+        fail(fmt::format("line {}: '{}' is not a number", line_no,
+                         sanitize_text(line.substr(i, std::min<std::size_t>(j - i, 40)))));
       }
       const char* stop = r.ptr;
       while (stop < e && !is_blank(*stop)) ++stop;
@@ -120,7 +121,8 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
   m.yreal = std::isnan(options.yreal) ? yreal : options.yreal;
   if (!(std::isfinite(m.xreal) && m.xreal > 0)) throw InvalidParameter("xreal", m.xreal, "must be finite and > 0");
   if (!(std::isfinite(m.yreal) && m.yreal > 0)) throw InvalidParameter("yreal", m.yreal, "must be finite and > 0");
-  const ParsedUnit uz = parse_unit(options.z_unit.empty() ? std::string_view(z_unit_text) : std::string_view(options.z_unit));
+  const ParsedUnit uz =
+      parse_unit(options.z_unit.empty() ? std::string_view(z_unit_text) : std::string_view(options.z_unit));
   m.z_unit = uz.base;
   if (uz.factor != 1.0) {
     for (Sample& v : m.data) v = static_cast<Sample>(v * uz.factor);

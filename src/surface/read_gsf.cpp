@@ -104,7 +104,8 @@ void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, H
     ++line_no;
     if (line.empty()) continue;
     const std::size_t eq = line.find('=');
-    if (eq == std::string_view::npos) fail(fmt::format("header line {} has no '=': '{}'", line_no, sanitize_text(line)));
+    if (eq == std::string_view::npos)
+      fail(fmt::format("header line {} has no '=': '{}'", line_no, sanitize_text(line)));
     const std::string_view key = detail::trim(line.substr(0, eq));
     const std::string_view value = detail::trim(line.substr(eq + 1));
     auto number = [&]() {
@@ -148,7 +149,8 @@ void read_gsf_channel(std::span<const std::byte> bytes, std::string_view name, H
   const std::size_t n = m.xres * m.yres;
   const std::size_t have = text.size() - data_start;
   if (have != n * 4) {
-    fail(fmt::format("data has {} bytes, XRes*YRes*4 = {} expected{}", have, n * 4, have < n * 4 ? " (truncated)" : ""));
+    fail(
+        fmt::format("data has {} bytes, XRes*YRes*4 = {} expected{}", have, n * 4, have < n * 4 ? " (truncated)" : ""));
   }
   const ParsedUnit uxy = parse_unit(xy_unit);
   const ParsedUnit uz = parse_unit(z_unit);

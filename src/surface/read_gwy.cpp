@@ -68,36 +68,16 @@ void parse_component(detail::ByteCursor& cur, Component& c, int depth) {
   };
   switch (c.type) {
     case 'b':
-    case 'c':
-      c.ival = cur.read_le<std::uint8_t>(c.name);
-      break;
-    case 'i':
-      c.ival = cur.read_le<std::int32_t>(c.name);
-      break;
-    case 'q':
-      c.ival = cur.read_le<std::int64_t>(c.name);
-      break;
-    case 'd':
-      c.dval = cur.read_le<double>(c.name);
-      break;
-    case 's':
-      c.sval = cur.read_cstring(c.name);
-      break;
-    case 'o':
-      c.obj = parse_object(cur, depth + 1);
-      break;
-    case 'C':
-      cur.take(array_count(1), c.name);
-      break;
-    case 'I':
-      cur.take(array_count(4) * 4, c.name);
-      break;
-    case 'Q':
-      cur.take(array_count(8) * 8, c.name);
-      break;
-    case 'D':
-      c.doubles = cur.take(array_count(8) * 8, c.name);
-      break;
+    case 'c': c.ival = cur.read_le<std::uint8_t>(c.name); break;
+    case 'i': c.ival = cur.read_le<std::int32_t>(c.name); break;
+    case 'q': c.ival = cur.read_le<std::int64_t>(c.name); break;
+    case 'd': c.dval = cur.read_le<double>(c.name); break;
+    case 's': c.sval = cur.read_cstring(c.name); break;
+    case 'o': c.obj = parse_object(cur, depth + 1); break;
+    case 'C': cur.take(array_count(1), c.name); break;
+    case 'I': cur.take(array_count(4) * 4, c.name); break;
+    case 'Q': cur.take(array_count(8) * 8, c.name); break;
+    case 'D': c.doubles = cur.take(array_count(8) * 8, c.name); break;
     case 'S': {
       const std::size_t n = array_count(1);  // each string takes at least its NUL
       for (std::size_t i = 0; i < n; ++i) cur.read_cstring(c.name);

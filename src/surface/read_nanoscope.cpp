@@ -187,11 +187,12 @@ SurfaceFile read_nanoscope(std::span<const std::byte> bytes, std::string_view na
         }
       }
       const ParsedUnit u = parse_unit(unit);
-      if (nums.empty() || u.base != "m") fail(fmt::format("image {}: Scan size = '{}': not a length", id, sanitize_text(*scan)));
+      if (nums.empty() || u.base != "m")
+        fail(fmt::format("image {}: Scan size = '{}': not a length", id, sanitize_text(*scan)));
       m.xreal = nums[0] * u.factor;
       // One value: square pixels (fewer lines make a shorter slow axis).
-      m.yreal = nums.size() > 1 ? nums[1] * u.factor
-                                : m.xreal * static_cast<double>(m.yres) / static_cast<double>(m.xres);
+      m.yreal =
+          nums.size() > 1 ? nums[1] * u.factor : m.xreal * static_cast<double>(m.yres) / static_cast<double>(m.xres);
       if (!(std::isfinite(m.xreal) && m.xreal > 0 && std::isfinite(m.yreal) && m.yreal > 0)) {
         fail(fmt::format("image {}: Scan size = '{}': must be > 0", id, sanitize_text(*scan)));
       }
@@ -209,7 +210,9 @@ SurfaceFile read_nanoscope(std::span<const std::byte> bytes, std::string_view na
       const auto soft = find_anywhere(sections, fmt::format("@{}", zs->soft_name));
       if (!soft) fail(fmt::format("image {}: soft scale '\\@{}' not in the header", id, sanitize_text(zs->soft_name)));
       const auto sv = parse_scaled(*soft);
-      if (!sv) fail(fmt::format("image {}: soft scale '{}' = '{}' unreadable", id, sanitize_text(zs->soft_name), sanitize_text(*soft)));
+      if (!sv)
+        fail(fmt::format("image {}: soft scale '{}' = '{}' unreadable", id, sanitize_text(zs->soft_name),
+                         sanitize_text(*soft)));
       scale *= sv->hard_value;
       // "nm/V": the numerator is the physical unit; no unit keeps the hard one.
       const auto slash = sv->hard_unit.find('/');

@@ -120,7 +120,8 @@ int detect_png(std::span<const std::byte> head) noexcept {
 
 SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, const PngScale& scale) {
   if (!(std::isfinite(scale.xreal) && scale.xreal > 0)) {
-    throw InvalidParameter("xreal", scale.xreal, "a PNG has no physical size: give xreal [m] > 0 (e.g. FILE.png,xreal=1e-6,zmax=1e-8)");
+    throw InvalidParameter("xreal", scale.xreal,
+                           "a PNG has no physical size: give xreal [m] > 0 (e.g. FILE.png,xreal=1e-6,zmax=1e-8)");
   }
   if (!std::isfinite(scale.zmax) || !std::isfinite(scale.zmin)) {
     throw InvalidParameter("zmax", scale.zmax, "a PNG has no height scale: give finite zmin, zmax [m]");

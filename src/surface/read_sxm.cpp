@@ -77,7 +77,8 @@ SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
 
   const auto type = detail::split_ws(require("SCANIT_TYPE"));
   if (type.size() != 2 || type[0] != "FLOAT" || (type[1] != "MSBFIRST" && type[1] != "LSBFIRST")) {
-    fail(fmt::format("SCANIT_TYPE = '{}': only FLOAT MSBFIRST/LSBFIRST is supported", sanitize_text(require("SCANIT_TYPE"))));
+    fail(fmt::format("SCANIT_TYPE = '{}': only FLOAT MSBFIRST/LSBFIRST is supported",
+                     sanitize_text(require("SCANIT_TYPE"))));
   }
   const bool big_endian = type[1] == "MSBFIRST";
 
@@ -186,7 +187,8 @@ SurfaceFile read_sxm(std::span<const std::byte> bytes, std::string_view name) {
     const ParsedUnit u = parse_unit(frames[f].unit);
     m.z_unit = u.base;
     for (const auto& e : entries) {
-      if (e.key != "DATA_INFO" && e.key != "Z-CONTROLLER") m.metadata.emplace_back(std::string(e.key), std::string(detail::trim(e.value)));
+      if (e.key != "DATA_INFO" && e.key != "Z-CONTROLLER")
+        m.metadata.emplace_back(std::string(e.key), std::string(detail::trim(e.value)));
     }
     m.data.resize(n);
     const std::byte* src = bytes.data() + data_start + f * n * 4;

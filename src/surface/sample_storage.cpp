@@ -1,9 +1,10 @@
 #include "telenano/surface/sample_storage.hpp"
 
+#include <sys/mman.h>
+
 #include <array>
 #include <cstdlib>
 #include <mutex>
-#include <sys/mman.h>
 #include <type_traits>
 
 // GCC says __SANITIZE_ADDRESS__; clang says __has_feature(address_sanitizer).

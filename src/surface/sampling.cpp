@@ -63,8 +63,8 @@ double height_bilinear(const HeightMap& m, double x, double y) noexcept {
   const Axis ax = axis(x, m.dx(), m.xres);
   const Axis ay = axis(y, m.dy(), m.yres);
   const std::size_t i1 = m.xres > 1 ? ax.i0 + 1 : 0;
-  const std::size_t r0 = m.yres - 1 - ay.i0;               // top-first row of node j0
-  const std::size_t r1 = m.yres > 1 ? r0 - 1 : r0;          // row of node j0 + 1 (above)
+  const std::size_t r0 = m.yres - 1 - ay.i0;        // top-first row of node j0
+  const std::size_t r1 = m.yres > 1 ? r0 - 1 : r0;  // row of node j0 + 1 (above)
   const Sample* row0 = m.data.data() + r0 * m.xres;
   const Sample* row1 = m.data.data() + r1 * m.xres;
   const double a = row0[ax.i0] + ax.t * (row0[i1] - row0[ax.i0]);
@@ -170,13 +170,9 @@ SurfaceSample bicubic(const HeightMap& m, double x, double y, double* second) no
 
 }  // namespace
 
-SurfaceSample sample_bicubic(const HeightMap& m, double x, double y) noexcept {
-  return bicubic<1>(m, x, y, nullptr);
-}
+SurfaceSample sample_bicubic(const HeightMap& m, double x, double y) noexcept { return bicubic<1>(m, x, y, nullptr); }
 
-double height_bicubic(const HeightMap& m, double x, double y) noexcept {
-  return bicubic<0>(m, x, y, nullptr).z;
-}
+double height_bicubic(const HeightMap& m, double x, double y) noexcept { return bicubic<0>(m, x, y, nullptr).z; }
 
 SurfaceCurvatureSample sample_bicubic_curvature(const HeightMap& m, double x, double y) noexcept {
   double second[3];

@@ -50,10 +50,12 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
   std::memset(src.get(), 1, bytes);
   std::memset(dst.get(), 2, bytes);
   auto memcpy_block = [&] {
-    return median_seconds([&] {
-      std::memcpy(dst.get(), src.get(), bytes);
-      do_not_optimize(dst[bytes / 2]);
-    }, 9);
+    return median_seconds(
+        [&] {
+          std::memcpy(dst.get(), src.get(), bytes);
+          do_not_optimize(dst[bytes / 2]);
+        },
+        9);
   };
   const double t_memcpy_before = memcpy_block();
   const double t_gsf = median_seconds([&] { do_not_optimize(read_gsf_file(gsf).channels.front().data[7]); }, 9);
@@ -61,24 +63,30 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
   // figure, not the goal's.
   HeightMap reused;
   read_gsf_file_into(gsf, reused);
-  const double t_reuse = median_seconds([&] {
-    read_gsf_file_into(gsf, reused);
-    do_not_optimize(reused.data[7]);
-  }, 9);
+  const double t_reuse = median_seconds(
+      [&] {
+        read_gsf_file_into(gsf, reused);
+        do_not_optimize(reused.data[7]);
+      },
+      9);
   const double t_gwy = median_seconds([&] { do_not_optimize(read_gwy_file(gwy).channels.front().data[7]); }, 7);
   const double t_memcpy = std::min(t_memcpy_before, memcpy_block());
   // Fresh memory on both sides: no kept block, and a memcpy into a block
   // of the map's size just allocated (the same huge-page storage).
-  const double t_gsf_fresh = median_seconds([&] {
-    detail::release_kept_samples();
-    do_not_optimize(read_gsf_file(gsf).channels.front().data[7]);
-  }, 7);
-  const double t_memcpy_fresh = median_seconds([&] {
-    detail::release_kept_samples();
-    HeightData fresh(bytes / sizeof(Sample));
-    std::memcpy(fresh.data(), src.get(), bytes);
-    do_not_optimize(fresh[bytes / 8]);
-  }, 7);
+  const double t_gsf_fresh = median_seconds(
+      [&] {
+        detail::release_kept_samples();
+        do_not_optimize(read_gsf_file(gsf).channels.front().data[7]);
+      },
+      7);
+  const double t_memcpy_fresh = median_seconds(
+      [&] {
+        detail::release_kept_samples();
+        HeightData fresh(bytes / sizeof(Sample));
+        std::memcpy(fresh.data(), src.get(), bytes);
+        do_not_optimize(fresh[bytes / 8]);
+      },
+      7);
   detail::release_kept_samples();
 
   // The haptic loop samples near the tip: points in a 1 um square (the
@@ -94,10 +102,12 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
     return pts;
   };
   auto time_points = [&](const std::vector<std::pair<double, double>>& pts) {
-    return median_ns_per_call([&](std::size_t i) {
-      const auto& p = pts[i & 4095];
-      do_not_optimize(sample_bilinear(map, p.first, p.second).z);
-    }, 1u << 20);
+    return median_ns_per_call(
+        [&](std::size_t i) {
+          const auto& p = pts[i & 4095];
+          do_not_optimize(sample_bilinear(map, p.first, p.second).z);
+        },
+        1u << 20);
   };
   const double ns = time_points(points(std::min(1e-6, 0.7 * map.xreal), std::min(1e-6, 0.7 * map.yreal)));
   const double ns_cold = time_points(points(0.7 * map.xreal, 0.7 * map.yreal));

@@ -141,14 +141,16 @@ HeightMap make_rough(const RoughParams& p) {
   for (std::ptrdiff_t r = 0; r < ny; ++r) {
     for (std::ptrdiff_t c = 0; c < nx; ++c) {
       double s = 0.0;
-      for (std::ptrdiff_t i = -hx; i <= hx; ++i) s += kx[static_cast<std::size_t>(i + hx)] * z[static_cast<std::size_t>(r * nx + ((c + i) % nx + nx) % nx)];
+      for (std::ptrdiff_t i = -hx; i <= hx; ++i)
+        s += kx[static_cast<std::size_t>(i + hx)] * z[static_cast<std::size_t>(r * nx + ((c + i) % nx + nx) % nx)];
       tmp[static_cast<std::size_t>(r * nx + c)] = s;
     }
   }
   for (std::ptrdiff_t r = 0; r < ny; ++r) {
     for (std::ptrdiff_t c = 0; c < nx; ++c) {
       double s = 0.0;
-      for (std::ptrdiff_t j = -hy; j <= hy; ++j) s += ky[static_cast<std::size_t>(j + hy)] * tmp[static_cast<std::size_t>(((r + j) % ny + ny) % ny * nx + c)];
+      for (std::ptrdiff_t j = -hy; j <= hy; ++j)
+        s += ky[static_cast<std::size_t>(j + hy)] * tmp[static_cast<std::size_t>(((r + j) % ny + ny) % ny * nx + c)];
       z[static_cast<std::size_t>(r * nx + c)] = s;
     }
   }
@@ -173,7 +175,8 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
   };
   // Every generator has the grid's four fields, then its own.
   auto apply = [&](auto& p, std::initializer_list<Field> own) {
-    const Field grid[] = {{"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal}};
+    const Field grid[] = {
+        {"xres", nullptr, &p.xres}, {"yres", nullptr, &p.yres}, {"xreal", &p.xreal}, {"yreal", &p.yreal}};
     const std::span<const Field> lists[] = {grid, std::span<const Field>(own.begin(), own.size())};
     for (const auto& [key, text] : params) {
       const Field* f = nullptr;
@@ -190,7 +193,8 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
       if (!v || !std::isfinite(*v)) throw InvalidParameter(key, text, "not a finite number");
       if (f->real != nullptr) *f->real = *v;
       if (f->size != nullptr || f->seed != nullptr) {
-        if (*v < 0 || *v != std::floor(*v) || *v > 9.0e15) throw InvalidParameter(key, *v, "must be a non-negative integer");
+        if (*v < 0 || *v != std::floor(*v) || *v > 9.0e15)
+          throw InvalidParameter(key, *v, "must be a non-negative integer");
         if (f->size != nullptr) *f->size = static_cast<std::size_t>(*v);
         if (f->seed != nullptr) *f->seed = static_cast<std::uint64_t>(*v);
       }
@@ -198,7 +202,8 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
   };
   if (name == "tips") {
     TipsParams p;
-    apply(p, {{"height", &p.height}, {"pitch", &p.pitch}, {"half_angle", &p.half_angle}, {"apex_radius", &p.apex_radius}});
+    apply(p,
+          {{"height", &p.height}, {"pitch", &p.pitch}, {"half_angle", &p.half_angle}, {"apex_radius", &p.apex_radius}});
     return make_tips(p);
   }
   if (name == "particles") {
@@ -208,7 +213,9 @@ HeightMap make_synthetic(std::string_view name, const std::map<std::string, std:
   }
   if (name == "steps") {
     StepsParams p;
-    apply(p, {{"step_height", &p.step_height}, {"terrace_width", &p.terrace_width}, {"angle", &p.angle},
+    apply(p, {{"step_height", &p.step_height},
+              {"terrace_width", &p.terrace_width},
+              {"angle", &p.angle},
               {"edge_width", &p.edge_width}});
     return make_steps(p);
   }

@@ -9,9 +9,19 @@
 namespace telenano::surface {
 
 bool si_prefix_exponent(std::string_view p, int& exponent) noexcept {
-  static constexpr std::array<std::pair<std::string_view, int>, 13> kPrefixes{{
-      {"y", -24}, {"z", -21}, {"a", -18}, {"f", -15}, {"p", -12}, {"n", -9}, {"u", -6},
-      {"m", -3}, {"c", -2}, {"k", 3}, {"M", 6}, {"G", 9}, {"T", 12}}};
+  static constexpr std::array<std::pair<std::string_view, int>, 13> kPrefixes{{{"y", -24},
+                                                                               {"z", -21},
+                                                                               {"a", -18},
+                                                                               {"f", -15},
+                                                                               {"p", -12},
+                                                                               {"n", -9},
+                                                                               {"u", -6},
+                                                                               {"m", -3},
+                                                                               {"c", -2},
+                                                                               {"k", 3},
+                                                                               {"M", 6},
+                                                                               {"G", 9},
+                                                                               {"T", 12}}};
   if (p == "~" || p == "\xb5" || p == "\xc2\xb5" || p == "\xce\xbc") {  // NanoScope ~, Latin-1 and UTF-8 micro signs
     exponent = -6;
     return true;

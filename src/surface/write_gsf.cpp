@@ -44,8 +44,6 @@ std::vector<std::byte> write_gsf(const HeightMap& map) {
   return out;
 }
 
-void write_gsf_file(const std::filesystem::path& path, const HeightMap& map) {
-  write_file_bytes(path, write_gsf(map));
-}
+void write_gsf_file(const std::filesystem::path& path, const HeightMap& map) { write_file_bytes(path, write_gsf(map)); }
 
 }  // namespace telenano::surface

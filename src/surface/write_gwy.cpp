@@ -51,15 +51,31 @@ class Serializer {
   }
   void end_object(std::size_t at) {
     const std::size_t size = out_.size() - at - 4;
-    if (size > 0xffffffffu) throw InvalidParameter("gwy object size", static_cast<double>(size), "must fit 32 bits (4 GiB)");
+    if (size > 0xffffffffu)
+      throw InvalidParameter("gwy object size", static_cast<double>(size), "must fit 32 bits (4 GiB)");
     const auto s32 = static_cast<std::uint32_t>(size);
     std::memcpy(out_.data() + at, &s32, 4);
   }
 
-  void comp_i(std::string_view name, std::int32_t v) { cstring(name); out_.push_back(std::byte{'i'}); le(v); }
-  void comp_d(std::string_view name, double v) { cstring(name); out_.push_back(std::byte{'d'}); le(v); }
-  void comp_s(std::string_view name, std::string_view v) { cstring(name); out_.push_back(std::byte{'s'}); cstring(v); }
-  void comp_o(std::string_view name) { cstring(name); out_.push_back(std::byte{'o'}); }
+  void comp_i(std::string_view name, std::int32_t v) {
+    cstring(name);
+    out_.push_back(std::byte{'i'});
+    le(v);
+  }
+  void comp_d(std::string_view name, double v) {
+    cstring(name);
+    out_.push_back(std::byte{'d'});
+    le(v);
+  }
+  void comp_s(std::string_view name, std::string_view v) {
+    cstring(name);
+    out_.push_back(std::byte{'s'});
+    cstring(v);
+  }
+  void comp_o(std::string_view name) {
+    cstring(name);
+    out_.push_back(std::byte{'o'});
+  }
 
   void unit(std::string_view name, std::string_view unitstr) {
     comp_o(name);

@@ -24,8 +24,9 @@ surface::HeightMap bench_scan(std::size_t n) {
   const double k = 2.0 * kPi / 80.0;  // 80 px period
   for (std::size_t r = 0; r < n; ++r)
     for (std::size_t c = 0; c < n; ++c)
-      m.set(r, c, 2e-9 * std::sin(k * static_cast<double>(c)) * std::cos(0.7 * k * static_cast<double>(r)) +
-                      0.5e-9 * std::sin(0.05 * k * static_cast<double>(c + r)));
+      m.set(r, c,
+            2e-9 * std::sin(k * static_cast<double>(c)) * std::cos(0.7 * k * static_cast<double>(r)) +
+                0.5e-9 * std::sin(0.05 * k * static_cast<double>(c + r)));
   return m;
 }
 

@@ -16,11 +16,11 @@
 namespace telenano::viewer {
 
 struct FrameBenchParams {
-  std::size_t scan_pixels = 200;        // the scan is scan_pixels^2 at 1 nm pitch, in [16, 8192] [px]
+  std::size_t scan_pixels = 200;  // the scan is scan_pixels^2 at 1 nm pitch, in [16, 8192] [px]
   SurfaceMesh mesh = SurfaceMesh::kLodGrid;
-  int width = 1024, height = 768;       // frame [px]
-  std::size_t frames = 60;              // frames timed, >= 1
-  std::size_t warmup = 5;               // frames drawn first and not timed
+  int width = 1024, height = 768;  // frame [px]
+  std::size_t frames = 60;         // frames timed, >= 1
+  std::size_t warmup = 5;          // frames drawn first and not timed
 };
 
 struct FrameTimes {

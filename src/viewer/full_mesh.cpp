@@ -73,8 +73,9 @@ void FullMesh::update(const HeightPyramid& pyramid, const TexelRect& dirty) noex
   glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
   for (int j = j0; j < j1; ++j) {
     fill_mesh_row(pyramid, layout_, j, i0, i1, row_.data());
-    const std::size_t first = (static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i0)) *
-                              kFloatsPerVertex * sizeof(float);
+    const std::size_t first =
+        (static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i0)) * kFloatsPerVertex *
+        sizeof(float);
     glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(first),
                     static_cast<GLsizeiptr>(static_cast<std::size_t>(i1 - i0) * kFloatsPerVertex * sizeof(float)),
                     row_.data());

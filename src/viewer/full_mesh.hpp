@@ -17,8 +17,8 @@ inline constexpr int kFloatsPerVertex = 5;
 
 // Where the vertices of a pyramid's level 0 sit in G: one per pixel centre.
 struct MeshLayout {
-  int w = 0, h = 0;                 // vertices along x and y [px]
-  double dx_G = 1.0, dy_G = 1.0;    // pixel pitch [G]
+  int w = 0, h = 0;                   // vertices along x and y [px]
+  double dx_G = 1.0, dy_G = 1.0;      // pixel pitch [G]
   double half_x = 0.5, half_y = 0.5;  // half extents of the scan [G]
 };
 MeshLayout mesh_layout(const HeightPyramid& pyramid, const DisplayFrame& frame) noexcept;

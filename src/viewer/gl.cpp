@@ -87,9 +87,10 @@ RgbaImage read_rgba(int width, int height) {
   glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, img.pixels.data());
   const std::size_t stride = static_cast<std::size_t>(width) * 4;
   for (int y = 0; y < height / 2; ++y)
-    std::swap_ranges(img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * stride),
-                     img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height - 1 - y) * stride));
+    std::swap_ranges(
+        img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y) * stride),
+        img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(y + 1) * stride),
+        img.pixels.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(height - 1 - y) * stride));
   return img;
 }
 

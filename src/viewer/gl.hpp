@@ -6,11 +6,11 @@
 #ifndef GL_GLEXT_PROTOTYPES
 #define GL_GLEXT_PROTOTYPES 1
 #endif
-#include <GL/glcorearb.h>
-
 #include <span>
 #include <string_view>
 #include <utility>
+
+#include <GL/glcorearb.h>
 
 #include "telenano/viewer/image.hpp"
 
@@ -23,7 +23,7 @@ void check(std::string_view where);
 // A program's GLSL: each stage as the pieces glShaderSource joins in order
 // (the first holds the #version line), so that stages share functions.
 struct ProgramSource {
-  std::string_view name;                 // for the driver's messages: "surface grid"
+  std::string_view name;  // for the driver's messages: "surface grid"
   std::span<const char* const> vertex;
   std::span<const char* const> fragment;
 };

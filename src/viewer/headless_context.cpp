@@ -14,9 +14,10 @@ namespace telenano::viewer {
 namespace {
 
 [[noreturn]] void fail(std::string_view step) {
-  throw Error(fmt::format("EGL: {} failed (EGL error 0x{:04x}); a headless OpenGL 3.3 context needs Mesa's EGL "
-                          "(Debian packages libegl-mesa0, libgl1-mesa-dri)",
-                          step, static_cast<unsigned>(eglGetError())));
+  throw Error(
+      fmt::format("EGL: {} failed (EGL error 0x{:04x}); a headless OpenGL 3.3 context needs Mesa's EGL "
+                  "(Debian packages libegl-mesa0, libgl1-mesa-dri)",
+                  step, static_cast<unsigned>(eglGetError())));
 }
 
 bool has_extension(const char* list, std::string_view name) {
@@ -58,8 +59,9 @@ HeadlessContext::HeadlessContext() {
   if (!has_extension(ext, "EGL_KHR_surfaceless_context"))
     throw Error("EGL: the display has no EGL_KHR_surfaceless_context: cannot render without a window");
 
-  const EGLint attribs[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 3,
-                            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint attribs[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 3, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   EGLConfig config = nullptr;  // EGL_NO_CONFIG_KHR: the context never draws to an EGL surface
   if (!has_extension(ext, "EGL_KHR_no_config_context")) {
     const EGLint want[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};

@@ -19,15 +19,14 @@ void HeightTexture::create(const HeightPyramid& pyramid) {
   glBindTexture(GL_TEXTURE_2D, texture_.get());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
   for (int k = 0; k < pyramid.levels(); ++k)
-    glTexImage2D(GL_TEXTURE_2D, k, GL_R32F, pyramid.width(k), pyramid.height(k), 0, GL_RED, GL_FLOAT,
-                 pyramid.data(k));
+    glTexImage2D(GL_TEXTURE_2D, k, GL_R32F, pyramid.width(k), pyramid.height(k), 0, GL_RED, GL_FLOAT, pyramid.data(k));
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, pyramid.levels() - 1);
   // Outside the scan the surface continues flat (docs/notation.md, sampling).
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  gl::check(fmt::format("height texture {} x {} (R32F, {} levels)", pyramid.width(0), pyramid.height(0),
-                        pyramid.levels()));
+  gl::check(
+      fmt::format("height texture {} x {} (R32F, {} levels)", pyramid.width(0), pyramid.height(0), pyramid.levels()));
 }
 
 void HeightTexture::upload(const HeightPyramid& pyramid, const LevelRects& dirty) noexcept {

@@ -11,7 +11,7 @@
 namespace telenano::viewer {
 
 struct OffscreenTarget::Gl {
-  gl::Framebuffer draw;     // what the renderer draws into (multisampled when samples > 0)
+  gl::Framebuffer draw;  // what the renderer draws into (multisampled when samples > 0)
   gl::Renderbuffer colour;
   gl::Renderbuffer depth;
   gl::Framebuffer resolve;  // single-sampled copy to read from (samples > 0 only)
@@ -48,8 +48,7 @@ OffscreenTarget::OffscreenTarget(int width, int height, int samples)
     throw InvalidParameter("height", height, fmt::format("must be in [1, {}] px", max_size));
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  if (samples < 0 || samples == 1 || samples > 8)
-    throw InvalidParameter("samples", samples, "must be 0 or in [2, 8]");
+  if (samples < 0 || samples == 1 || samples > 8) throw InvalidParameter("samples", samples, "must be 0 or in [2, 8]");
   samples_ = std::min(samples, static_cast<int>(max_samples));
   auto g = std::make_unique<Gl>();
   g->draw = gl::make_framebuffer();

@@ -90,8 +90,8 @@ void axes_3d(const Painter& pt, const Renderer& r) {
   axis_3d(pt, {-hx, -hy, floor_G}, {hx, -hy, floor_G}, 0.0, info.xreal, lateral, {0.0, -kOut, 0.0}, "x");
   axis_3d(pt, {-hx, -hy, floor_G}, {-hx, hy, floor_G}, 0.0, info.yreal, lateral, {-kOut, 0.0, 0.0}, "y");
   if (info.z_unit == "m") {
-    axis_3d(pt, {-hx, -hy, floor_G}, {-hx, -hy, top_G}, info.z_lo, info.z_hi, {1e9, "nm"}, {-0.7 * kOut, -0.7 * kOut, 0.0},
-            "z", true);
+    axis_3d(pt, {-hx, -hy, floor_G}, {-hx, -hy, top_G}, info.z_lo, info.z_hi, {1e9, "nm"},
+            {-0.7 * kOut, -0.7 * kOut, 0.0}, "z", true);
   }
   // Scale bar: a round length in front of the x axis, drawn in 3-D so that
   // the perspective shortens it like the scan.
@@ -135,8 +135,8 @@ void axes_2d(const Painter& pt, const Renderer& r) {
     const float y = p00.y + 14.0f + 2.0f * line_h;
     const float x1 = p00.x + static_cast<float>(bar * ppm);
     pt.dl.AddRectFilled({p00.x, y}, {x1, y + 4.0f}, IM_COL32(255, 255, 255, 255));
-    pt.text({x1 + 8.0f, y + 2.0f}, kText, fmt::format("{:g} {}", bar * length_unit(bar).per_metre, length_unit(bar).name),
-            0.0f, 0.5f);
+    pt.text({x1 + 8.0f, y + 2.0f}, kText,
+            fmt::format("{:g} {}", bar * length_unit(bar).per_metre, length_unit(bar).name), 0.0f, 0.5f);
   }
 }
 
@@ -206,7 +206,8 @@ void draw_overlay(ImDrawList& list, const Renderer& renderer, const Scene& scene
   if (!renderer.has_surface()) return;
   const ViewTransform view = renderer.view(scene, width, height);
   const Painter pt{list, {origin_x, origin_y}, view};
-  list.PushClipRect({origin_x, origin_y}, {origin_x + static_cast<float>(width), origin_y + static_cast<float>(height)});
+  list.PushClipRect({origin_x, origin_y},
+                    {origin_x + static_cast<float>(width), origin_y + static_cast<float>(height)});
   if (scene.show_axes) {
     if (scene.view == ViewMode::kImage2d) {
       axes_2d(pt, renderer);

@@ -99,8 +99,12 @@ double Renderer::surface_height(double x, double y) const noexcept {
   const int i1 = std::min(i0 + 1, w - 1), j1 = std::min(j0 + 1, h - 1);
   const double fu = u - i0, fv = v - j0;
   const float* t = pyramid_.data(0);
-  auto at = [&](int i, int j) { return static_cast<double>(t[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)]); };
-  const double z = (1 - fv) * ((1 - fu) * at(i0, j0) + fu * at(i1, j0)) + fv * ((1 - fu) * at(i0, j1) + fu * at(i1, j1));
+  auto at = [&](int i, int j) {
+    return static_cast<double>(
+        t[static_cast<std::size_t>(j) * static_cast<std::size_t>(w) + static_cast<std::size_t>(i)]);
+  };
+  const double z =
+      (1 - fv) * ((1 - fu) * at(i0, j0) + fu * at(i1, j0)) + fv * ((1 - fu) * at(i0, j1) + fu * at(i1, j1));
   return z + frame_.z_ref;
 }
 

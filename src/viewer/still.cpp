@@ -14,7 +14,8 @@ namespace telenano::viewer {
 RgbaImage render_still(const surface::HeightMap& map, const Scene& scene, const StillOptions& options) {
   // Check the input before the (slower) GL start so that bad data fail fast.
   check_displayable(map, "surface");
-  if (options.width < 16 || options.width > 8192) throw InvalidParameter("width", options.width, "must be in [16, 8192] px");
+  if (options.width < 16 || options.width > 8192)
+    throw InvalidParameter("width", options.width, "must be in [16, 8192] px");
   if (options.height < 16 || options.height > 8192)
     throw InvalidParameter("height", options.height, "must be in [16, 8192] px");
   HeadlessContext context;

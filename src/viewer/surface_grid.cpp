@@ -17,8 +17,8 @@ std::vector<std::uint32_t> cell_triangles(int cols, int rows) {
 
 void upload_indices(GLuint buffer, const std::vector<std::uint32_t>& indices) {
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, buffer);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-               indices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)), indices.data(),
+               GL_STATIC_DRAW);
 }
 
 SurfaceGrid::SurfaceGrid()

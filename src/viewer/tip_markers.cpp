@@ -169,7 +169,8 @@ void TipMarkers::draw_lines(const DrawContext& ctx, const TipLines& lines) {
     out[7] = length;
   }
   glBindBuffer(GL_ARRAY_BUFFER, line_vertices_.get());
-  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(sizeof(float) * 8 * static_cast<std::size_t>(lines.count)), v);
+  glBufferSubData(GL_ARRAY_BUFFER, 0,
+                  static_cast<GLsizeiptr>(sizeof(float) * 8 * static_cast<std::size_t>(lines.count)), v);
   const GLuint p = dotted_.get();
   glUseProgram(p);
   glUniformMatrix4fv(uniform(p, "u_mvp"), 1, GL_FALSE, ctx.mvp.data());

@@ -56,23 +56,24 @@ enum class Architecture : std::uint8_t {
 
 struct ControllerParams {
   Architecture architecture = Architecture::kPositionForce;
-  Scaling scaling;                  // alpha_p, alpha_f, R_SD
-  PdGains stage_gains;              // eq. 10 (Kp, Kv, optional flexure feedforward)
-  double master_kp = 0.0;           // position-position coupling stiffness at the device [N/m]
-  double master_kv = 0.0;           // position-position coupling damping [N s/m]
-  double local_damping = 0.0;       // extra damping -b v_DM at the master, both architectures [N s/m]
-  PassivityParams passivity;        // Hannaford-Ryu observer/controller
-  ForceLimits force_limits;         // continuous-force cap and rate limit at the device
-  StageLimits stage_limits;         // stage range, speed, actuation caps
-  bool require_deadman = true;      // forces and motion only while kButtonDeadman is held
-  double device_timeout = 0.0;      // how long the device sample may stay stale before the watchdog trips [s]; 0 = not even one tick
-  double slave_timeout = 0.0;       // the same for the slave's sensed state [s]
-  double slave_fade = 0.0;          // while the slave's sample is stale, the force fades linearly to zero over
-                                    // the last slave_fade of slave_timeout [s], in [0, slave_timeout]; 0: held
-                                    // until the watchdog trips (a slave behind a lossy link wants a fade)
-  bool index_on_engage = true;      // re-index the mapping at every engagement
-  Vec3 p_D0 = Vec3::Zero();         // fixed indexing pair when index_on_engage is false: master origin [m]
-  Vec3 p_S0 = Vec3::Zero();         // ... and the stage point it maps to [m]
+  Scaling scaling;              // alpha_p, alpha_f, R_SD
+  PdGains stage_gains;          // eq. 10 (Kp, Kv, optional flexure feedforward)
+  double master_kp = 0.0;       // position-position coupling stiffness at the device [N/m]
+  double master_kv = 0.0;       // position-position coupling damping [N s/m]
+  double local_damping = 0.0;   // extra damping -b v_DM at the master, both architectures [N s/m]
+  PassivityParams passivity;    // Hannaford-Ryu observer/controller
+  ForceLimits force_limits;     // continuous-force cap and rate limit at the device
+  StageLimits stage_limits;     // stage range, speed, actuation caps
+  bool require_deadman = true;  // forces and motion only while kButtonDeadman is held
+  double device_timeout =
+      0.0;  // how long the device sample may stay stale before the watchdog trips [s]; 0 = not even one tick
+  double slave_timeout = 0.0;   // the same for the slave's sensed state [s]
+  double slave_fade = 0.0;      // while the slave's sample is stale, the force fades linearly to zero over
+                                // the last slave_fade of slave_timeout [s], in [0, slave_timeout]; 0: held
+                                // until the watchdog trips (a slave behind a lossy link wants a fade)
+  bool index_on_engage = true;  // re-index the mapping at every engagement
+  Vec3 p_D0 = Vec3::Zero();     // fixed indexing pair when index_on_engage is false: master origin [m]
+  Vec3 p_S0 = Vec3::Zero();     // ... and the stage point it maps to [m]
 
   // Defaults fitted to a device: force cap = its max continuous force, rate
   // limit = that force per 5 ms, passivity damping cap = its max damping.
@@ -88,12 +89,12 @@ enum class ControlStatus : std::uint8_t {
 const char* to_string(ControlStatus status) noexcept;
 
 struct ControlOutput {
-  StageCommand stage;                // to the slave
-  Vec3 f_DM = Vec3::Zero();          // force on the hand in D [N], already limited; zero when !forces_enabled
-  bool forces_enabled = false;       // whether the device should render forces this tick
-  std::uint32_t flags = 0;           // flags::k* bits
-  double passivity_energy = 0.0;     // observed energy at the master port [J]
-  double passivity_damping = 0.0;    // damping added this tick [N s/m]
+  StageCommand stage;              // to the slave
+  Vec3 f_DM = Vec3::Zero();        // force on the hand in D [N], already limited; zero when !forces_enabled
+  bool forces_enabled = false;     // whether the device should render forces this tick
+  std::uint32_t flags = 0;         // flags::k* bits
+  double passivity_energy = 0.0;   // observed energy at the master port [J]
+  double passivity_damping = 0.0;  // damping added this tick [N s/m]
 };
 
 // Counts of ticks on which a problem or a limiter acted (never reset by step()).
@@ -112,16 +113,16 @@ struct ControllerWarnings {
 
 // The controller's mutable state, preallocated; readable for displays and tests.
 struct ControllerState {
-  std::uint64_t ticks = 0;                  // step() calls so far
-  bool initialized = false;                 // the hold point has been taken from the slave
+  std::uint64_t ticks = 0;   // step() calls so far
+  bool initialized = false;  // the hold point has been taken from the slave
   bool engaged = false;
-  bool needs_rearm = false;                 // a fault happened: deadman must be released first
-  Vec3 p_D0 = Vec3::Zero();                 // indexing pair in use: master origin [m]
-  Vec3 p_S0 = Vec3::Zero();                 // ... and its stage point [m]
+  bool needs_rearm = false;  // a fault happened: deadman must be released first
+  Vec3 p_D0 = Vec3::Zero();  // indexing pair in use: master origin [m]
+  Vec3 p_S0 = Vec3::Zero();  // ... and its stage point [m]
   std::uint64_t last_device_sequence = 0;
   std::uint64_t last_slave_sequence = 0;
-  double device_stale_time = 0.0;           // [s]
-  double slave_stale_time = 0.0;            // [s]
+  double device_stale_time = 0.0;  // [s]
+  double slave_stale_time = 0.0;   // [s]
   ForceLimiter force_limiter;
   StageLimiter stage_limiter;
   PassivityController passivity;
@@ -139,8 +140,8 @@ class BilateralController {
 
   // Real-time: one tick. `device` and `device_status` from HapticDevice::read,
   // `slave` the slave's sensed state, dt the tick period [s].
-  ControlStatus step(const master::DeviceState& device, master::DeviceStatus device_status,
-                     const SlaveSensed& slave, double dt, ControlOutput& out) noexcept;
+  ControlStatus step(const master::DeviceState& device, master::DeviceStatus device_status, const SlaveSensed& slave,
+                     double dt, ControlOutput& out) noexcept;
 
   // Not real-time: back to the state after construction.
   void reset() noexcept;

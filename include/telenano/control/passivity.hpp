@@ -27,9 +27,9 @@
 namespace telenano::control {
 
 struct PassivityParams {
-  bool enabled = false;       // false: observe only, never change the force
-  double max_damping = 3.0;   // cap of the added damping [N s/m]
-  double min_speed = 1e-5;    // speed below which no damping is added [m/s]
+  bool enabled = false;      // false: observe only, never change the force
+  double max_damping = 3.0;  // cap of the added damping [N s/m]
+  double min_speed = 1e-5;   // speed below which no damping is added [m/s]
 };
 
 // Throws InvalidParameter for negative max_damping or min_speed.
@@ -40,16 +40,15 @@ class PassivityController {
   // Real-time: returns the force to send (f_DM, or f_DM minus the damping
   // term when enabled and needed, cut to max_force [N]) and books the
   // energy of that force at velocity v_DM over dt.
-  Vec3 apply(const PassivityParams& params, const Vec3& f_DM, const Vec3& v_DM, double dt,
-             double max_force) noexcept;
+  Vec3 apply(const PassivityParams& params, const Vec3& f_DM, const Vec3& v_DM, double dt, double max_force) noexcept;
 
   // Resets the energy account (on engagement). Real-time safe.
   void reset() noexcept { *this = PassivityController{}; }
 
-  double energy() const noexcept { return energy_; }            // E(n) after the controller [J]
-  double dissipated() const noexcept { return dissipated_; }    // energy removed by the damper so far [J]
-  double last_damping() const noexcept { return alpha_; }       // alpha of the last tick [N s/m]
-  double min_energy() const noexcept { return min_energy_; }    // lowest E seen (observer, before control) [J]
+  double energy() const noexcept { return energy_; }          // E(n) after the controller [J]
+  double dissipated() const noexcept { return dissipated_; }  // energy removed by the damper so far [J]
+  double last_damping() const noexcept { return alpha_; }     // alpha of the last tick [N s/m]
+  double min_energy() const noexcept { return min_energy_; }  // lowest E seen (observer, before control) [J]
 
  private:
   double energy_ = 0.0;

@@ -25,8 +25,8 @@ struct PdGains {
   // Kp = m w^2 - k, Kv = 2 zeta m w - b (each >= 0), Kff = k when
   // `compensate_flexure`. Throws InvalidParameter for non-positive mass or
   // bandwidth, negative stiffness/damping/zeta. Not real-time.
-  static PdGains for_stage(double mass, double stage_stiffness, double stage_damping, double bandwidth,
-                           double zeta, bool compensate_flexure);
+  static PdGains for_stage(double mass, double stage_stiffness, double stage_damping, double bandwidth, double zeta,
+                           bool compensate_flexure);
 };
 
 // Throws InvalidParameter ("kp", "kv", "kff") for a negative or non-finite gain.

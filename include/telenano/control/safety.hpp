@@ -11,8 +11,8 @@ namespace telenano::control {
 
 // Limits of the force sent to the device, in D.
 struct ForceLimits {
-  double max_force = 0.88;       // magnitude cap, normally the device's max continuous force [N]
-  double max_force_rate = 200.0; // cap of |df/dt| [N/s]: 0.2 N per 1 ms tick
+  double max_force = 0.88;        // magnitude cap, normally the device's max continuous force [N]
+  double max_force_rate = 200.0;  // cap of |df/dt| [N/s]: 0.2 N per 1 ms tick
 };
 
 // Throws InvalidParameter for a non-positive limit.

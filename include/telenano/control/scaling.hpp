@@ -28,9 +28,9 @@ inline constexpr double kMinForceScale = 1.0;      // [-]
 inline constexpr double kMaxForceScale = 1e12;     // [-]
 
 struct Scaling {
-  double position_scale = 1e-6;    // alpha_p [-]
-  double force_scale = 1e8;        // alpha_f [-]
-  Mat3 R_SD = Mat3::Identity();    // rotation of D into S (orthonormal, det +1)
+  double position_scale = 1e-6;  // alpha_p [-]
+  double force_scale = 1e8;      // alpha_f [-]
+  Mat3 R_SD = Mat3::Identity();  // rotation of D into S (orthonormal, det +1)
 };
 
 // PHANToM desk mounting: device y up maps to sample z up, device z (towards
@@ -46,9 +46,7 @@ void validate(const Scaling& scaling);
 inline Vec3 scale_position(const Scaling& s, const Vec3& p_DM, const Vec3& p_D0, const Vec3& p_S0) noexcept {
   return p_S0 + s.position_scale * (s.R_SD * (p_DM - p_D0));
 }
-inline Vec3 scale_velocity(const Scaling& s, const Vec3& v_DM) noexcept {
-  return s.position_scale * (s.R_SD * v_DM);
-}
+inline Vec3 scale_velocity(const Scaling& s, const Vec3& v_DM) noexcept { return s.position_scale * (s.R_SD * v_DM); }
 // The master position that corresponds to slave position p_ST (inverse map).
 inline Vec3 unscale_position(const Scaling& s, const Vec3& p_ST, const Vec3& p_D0, const Vec3& p_S0) noexcept {
   return p_D0 + (s.R_SD.transpose() * (p_ST - p_S0)) / s.position_scale;

@@ -15,24 +15,24 @@ namespace telenano::control {
 
 // The slave's sensed state at the start of a tick.
 struct SlaveSensed {
-  double t = 0.0;                 // slave time of the sample [s]
-  std::uint64_t sequence = 0;     // advances with every fresh sample (the watchdog watches it)
-  bool valid = false;             // false: the slave has no trustworthy reading this tick
-  Vec3 p_ST = Vec3::Zero();       // sensed tip (stage) position in S [m]
-  Vec3 v_ST = Vec3::Zero();       // sensed tip velocity in S [m/s]
-  Vec3 f_T_S = Vec3::Zero();      // force on the tip from the sample, in S [N]
-  double deflection = 0.0;        // cantilever normal deflection d_theta, eq. 2 [m]
-  bool in_contact = false;        // the contact state of the tip-sample model (attached)
+  double t = 0.0;              // slave time of the sample [s]
+  std::uint64_t sequence = 0;  // advances with every fresh sample (the watchdog watches it)
+  bool valid = false;          // false: the slave has no trustworthy reading this tick
+  Vec3 p_ST = Vec3::Zero();    // sensed tip (stage) position in S [m]
+  Vec3 v_ST = Vec3::Zero();    // sensed tip velocity in S [m/s]
+  Vec3 f_T_S = Vec3::Zero();   // force on the tip from the sample, in S [N]
+  double deflection = 0.0;     // cantilever normal deflection d_theta, eq. 2 [m]
+  bool in_contact = false;     // the contact state of the tip-sample model (attached)
 };
 
 // The command to the stage for the coming tick.
 struct StageCommand {
-  Vec3 p_ST_ref = Vec3::Zero();   // setpoint x_s* = scaled master position, in S [m]
-  Vec3 v_ST_ref = Vec3::Zero();   // its rate [m/s]
-  Vec3 u_S = Vec3::Zero();        // stage actuation of eq. 10 ("tau_s"), per axis of S [N], from the
-                                  // sensed state this tick; a slave behind a delayed link applies
-                                  // eq. 10 (pd_stage_force) to the setpoint with its own fresh sensing
-  bool hold = true;               // true: keep the stage where p_ST_ref says, the master is not in control
+  Vec3 p_ST_ref = Vec3::Zero();  // setpoint x_s* = scaled master position, in S [m]
+  Vec3 v_ST_ref = Vec3::Zero();  // its rate [m/s]
+  Vec3 u_S = Vec3::Zero();       // stage actuation of eq. 10 ("tau_s"), per axis of S [N], from the
+                                 // sensed state this tick; a slave behind a delayed link applies
+                                 // eq. 10 (pd_stage_force) to the setpoint with its own fresh sensing
+  bool hold = true;              // true: keep the stage where p_ST_ref says, the master is not in control
 };
 
 // Bits of ControlOutput::flags: what the controller did this tick.

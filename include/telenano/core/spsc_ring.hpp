@@ -20,8 +20,7 @@ namespace telenano {
 
 template <class T>
 class SpscRing {
-  static_assert(std::is_trivially_copyable_v<T>,
-                "SpscRing carries plain data so that push/pop never run user code");
+  static_assert(std::is_trivially_copyable_v<T>, "SpscRing carries plain data so that push/pop never run user code");
 
  public:
   // Holds at least `min_capacity` elements (rounded up to a power of two).
@@ -29,8 +28,7 @@ class SpscRing {
   // too large to allocate.
   explicit SpscRing(std::size_t min_capacity) {
     if (min_capacity == 0 || min_capacity > (std::size_t{1} << 40))
-      throw InvalidParameter("ring capacity", static_cast<double>(min_capacity),
-                             "must be in [1, 2^40] elements");
+      throw InvalidParameter("ring capacity", static_cast<double>(min_capacity), "must be in [1, 2^40] elements");
     capacity_ = std::bit_ceil(min_capacity);
     mask_ = capacity_ - 1;
     slots_ = std::make_unique<T[]>(capacity_);

@@ -25,8 +25,7 @@ class TripleBuffer {
 
   // Writer side: makes the filled buffer the newest snapshot.
   void publish() noexcept {
-    const std::uint8_t old = middle_.exchange(static_cast<std::uint8_t>(write_ | kFresh),
-                                              std::memory_order_acq_rel);
+    const std::uint8_t old = middle_.exchange(static_cast<std::uint8_t>(write_ | kFresh), std::memory_order_acq_rel);
     write_ = old & kIndex;
   }
 
@@ -48,9 +47,9 @@ class TripleBuffer {
   static constexpr std::uint8_t kIndex = 0x3;  // low bits: which buffer
   static constexpr std::uint8_t kFresh = 0x4;  // set by publish, cleared by read
   std::array<T, 3> buffers_{};
-  std::uint8_t write_ = 0;                     // owned by the writer
-  std::uint8_t read_ = 1;                      // owned by the reader
-  std::atomic<std::uint8_t> middle_{2};        // shared: index of the spare buffer + fresh bit
+  std::uint8_t write_ = 0;               // owned by the writer
+  std::uint8_t read_ = 1;                // owned by the reader
+  std::atomic<std::uint8_t> middle_{2};  // shared: index of the spare buffer + fresh bit
 };
 
 }  // namespace telenano

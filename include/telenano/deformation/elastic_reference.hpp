@@ -55,17 +55,17 @@ SpreadFit calibrate_spread(double window = kCalibrationWindow) noexcept;
 // ---- the report over loads and materials ---------------------------------
 
 struct ReportOptions {
-  std::string tip_material = "Si";       // tip, from physics::materials()
-  double tip_radius = 30e-9;             // R [m] (the paper's tip)
+  std::string tip_material = "Si";                              // tip, from physics::materials()
+  double tip_radius = 30e-9;                                    // R [m] (the paper's tip)
   std::vector<double> loads{1e-9, 3e-9, 10e-9, 30e-9, 100e-9};  // P [N]
-  double pitch = 0.25e-9;                // pixel size of the flat test scan [m]
-  double window = kCalibrationWindow;    // comparison disc radius [contact radii]
-  double subpixel_x = 0.3, subpixel_y = 0.2;  // contact offset from a pixel centre [px]
+  double pitch = 0.25e-9;                                       // pixel size of the flat test scan [m]
+  double window = kCalibrationWindow;                           // comparison disc radius [contact radii]
+  double subpixel_x = 0.3, subpixel_y = 0.2;                    // contact offset from a pixel centre [px]
 };
 
 struct ReportRow {
-  std::string material;   // sample material
-  double load = 0.0;      // P [N]
+  std::string material;          // sample material
+  double load = 0.0;             // P [N]
   double reduced_modulus = 0.0;  // E* [Pa]
   double contact_radius = 0.0;   // Hertz a [m]
   double depth = 0.0;            // Hertz d0 [m]
@@ -77,15 +77,15 @@ struct ReportRow {
 };
 
 struct CalibrationReport {
-  double k = 0.0;               // k used [-] (kSpreadPerContactRadius)
-  double fitted_k = 0.0;        // calibrate_spread(window).k [-]
-  double continuum_rms = 0.0;   // shape_rms(k, window) [-]
+  double k = 0.0;                    // k used [-] (kSpreadPerContactRadius)
+  double fitted_k = 0.0;             // calibrate_spread(window).k [-]
+  double continuum_rms = 0.0;        // shape_rms(k, window) [-]
   double curvature_match_rms = 0.0;  // shape_rms(sqrt 2, window): k matching f's curvature at 0 [-]
   double bound = kShapeRmsBound;     // [-]
-  double window = 0.0;          // [contact radii]
-  double pitch = 0.0;           // [m]
-  double worst_rms = 0.0;       // max over rows [-]
-  std::vector<ReportRow> rows;  // every sample material x load
+  double window = 0.0;               // [contact radii]
+  double pitch = 0.0;                // [m]
+  double worst_rms = 0.0;            // max over rows [-]
+  std::vector<ReportRow> rows;       // every sample material x load
 };
 
 // Runs the real SurfaceDeformer on a flat scan for every sample material of

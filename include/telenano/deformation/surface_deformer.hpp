@@ -118,7 +118,7 @@ class SurfaceDeformer {
   std::vector<double> ay_;  // y memberships of the patch rows (preallocated, 2 cap + 1)
   std::vector<double> xs_;  // x of the patch columns in S [m] (preallocated, 2 cap + 1)
   RuleSet rules_;
-  PixelRect last_;          // patch written by the last touch (elastic: to restore)
+  PixelRect last_;  // patch written by the last touch (elastic: to restore)
   bool in_contact_ = false;
   std::uint32_t ignored_inputs_ = 0;
   std::uint32_t capped_updates_ = 0;

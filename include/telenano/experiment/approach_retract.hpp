@@ -25,12 +25,12 @@ struct ModelCurveConfig {
 };
 
 struct ModelCurve {
-  double lambda = 0.0;                 // Maugis' transition parameter [-]
-  double sigma0 = 0.0;                 // Dugdale stress [Pa]
-  double h0 = 0.0;                     // range of the Dugdale zone [m]
-  double model_pull_off_force = 0.0;   // load-controlled pull-off [N]
-  double model_jump_in = 0.0;          // the model's jump-in separation [m]
-  double model_jump_off = 0.0;         // ... and jump-off separation [m]
+  double lambda = 0.0;                // Maugis' transition parameter [-]
+  double sigma0 = 0.0;                // Dugdale stress [Pa]
+  double h0 = 0.0;                    // range of the Dugdale zone [m]
+  double model_pull_off_force = 0.0;  // load-controlled pull-off [N]
+  double model_jump_in = 0.0;         // the model's jump-in separation [m]
+  double model_jump_off = 0.0;        // ... and jump-off separation [m]
   std::vector<physics::ForceCurveSample> samples;
   physics::ForceCurveSummary summary;  // what the sampled curve shows
 };
@@ -40,14 +40,14 @@ struct ModelCurve {
 ModelCurve run_model_curve(const ModelCurveConfig& config);
 
 struct InstrumentTouch {
-  std::size_t xres = 0, yres = 0;   // the touched map [px]
-  double xreal = 0.0, yreal = 0.0;  // ... and its size [m]
+  std::size_t xres = 0, yres = 0;                   // the touched map [px]
+  double xreal = 0.0, yreal = 0.0;                  // ... and its size [m]
   double apex_x = 0.0, apex_y = 0.0, apex_z = 0.0;  // touched point: the highest of the map, in S [m]
-  double jump_in_gap = 0.0;     // undeflected tip-apex gap at jump-in [m]
-  double pull_off_force = 0.0;  // most attractive sensed force on retract [N] (< 0)
-  double max_force = 0.0;       // largest sensed repulsive force [N]
-  double jump_off_gap = 0.0;    // undeflected gap at jump-off [m]
-  double kz = 0.0;              // the cantilever's normal stiffness [N/m]
+  double jump_in_gap = 0.0;                         // undeflected tip-apex gap at jump-in [m]
+  double pull_off_force = 0.0;                      // most attractive sensed force on retract [N] (< 0)
+  double max_force = 0.0;                           // largest sensed repulsive force [N]
+  double jump_off_gap = 0.0;                        // undeflected gap at jump-off [m]
+  double kz = 0.0;                                  // the cantilever's normal stiffness [N/m]
 };
 
 // Loads `surface_spec` (a file or synthetic:NAME, surface::load_surface),

@@ -36,18 +36,18 @@ struct DeformSequenceParams {
 };
 
 struct SequenceFrame {
-  std::string name;                 // far, close, contact, harder
+  std::string name;  // far, close, contact, harder
   std::size_t tick = 0;
-  Vec3 tip_S = Vec3::Zero();        // tip apex (truth) [m]
-  Vec3 f_T_S = Vec3::Zero();        // model force along the surface normal, drawn as the cone [N]
-  Vec3 sensed = Vec3::Zero();       // the force estimated from the bridge [N]
-  double gap = 0.0;                 // tip-sample separation along the normal [m]
+  Vec3 tip_S = Vec3::Zero();          // tip apex (truth) [m]
+  Vec3 f_T_S = Vec3::Zero();          // model force along the surface normal, drawn as the cone [N]
+  Vec3 sensed = Vec3::Zero();         // the force estimated from the bridge [N]
+  double gap = 0.0;                   // tip-sample separation along the normal [m]
   double ball_x = 0.0, ball_y = 0.0;  // where the ball is drawn in the frame [px from the top-left]
-  bool cone_points_down = false;    // the cone's apex lies below its base
+  bool cone_points_down = false;      // the cone's apex lies below its base
   bool in_contact = false;
-  double dent = 0.0;                // deepest point of the displayed dent [m] (0: none)
-  std::filesystem::path png;        // the rendered frame (empty when not rendered)
-  viewer::RgbaImage image;          // its pixels
+  double dent = 0.0;          // deepest point of the displayed dent [m] (0: none)
+  std::filesystem::path png;  // the rendered frame (empty when not rendered)
+  viewer::RgbaImage image;    // its pixels
 };
 
 struct DeformSequenceResult {

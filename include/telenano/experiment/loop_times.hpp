@@ -24,11 +24,11 @@
 namespace telenano::experiment {
 
 struct LoopTimeRow {
-  std::string name;          // "haptic loop", "haptic tick", "graphics loop", "force calculation"
-  double paper_s = 0.0;      // the paper's figure [s] (0: none given)
-  double p50_s = 0.0;        // median here [s]
-  double p99_s = 0.0;        // 99th percentile here [s]
-  std::string note;          // what exactly was measured
+  std::string name;      // "haptic loop", "haptic tick", "graphics loop", "force calculation"
+  double paper_s = 0.0;  // the paper's figure [s] (0: none given)
+  double p50_s = 0.0;    // median here [s]
+  double p99_s = 0.0;    // 99th percentile here [s]
+  std::string note;      // what exactly was measured
 };
 
 struct LoopTimesResult {

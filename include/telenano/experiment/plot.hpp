@@ -11,9 +11,9 @@
 namespace telenano::experiment {
 
 struct ForcePlot {
-  std::string title;                 // over the top panel
-  std::vector<int> master_axes;      // axes of p_DM to draw in the top panel (0 x, 1 y, 2 z) [mm]
-  std::vector<int> force_axes;       // axes of f_T_S to draw in the bottom panel [nN]
+  std::string title;                       // over the top panel
+  std::vector<int> master_axes;            // axes of p_DM to draw in the top panel (0 x, 1 y, 2 z) [mm]
+  std::vector<int> force_axes;             // axes of f_T_S to draw in the bottom panel [nN]
   std::size_t width = 1000, height = 750;  // [px]
 };
 

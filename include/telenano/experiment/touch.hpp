@@ -39,15 +39,15 @@ JumpPrediction predict_jumps(const slave::TipInteraction& interaction);
 
 struct TouchZResult {
   std::vector<TraceRow> trace;
-  double pull_off_N = 0.0;             // most attractive sensed Fz after contact [N]
-  double max_repulsive_N = 0.0;        // largest sensed Fz [N]
+  double pull_off_N = 0.0;                  // most attractive sensed Fz after contact [N]
+  double max_repulsive_N = 0.0;             // largest sensed Fz [N]
   double min_force_before_contact_N = 0.0;  // most attractive Fz before the first contact [N]
-  double jump_in_separation_m = 0.0;   // s at the last free tick before the tip attached [m]
-  double jump_off_separation_m = 0.0;  // s at the first tick free again [m]
-  double max_hand_force_N = 0.0;       // largest |f_DM| sent to the hand [N]
+  double jump_in_separation_m = 0.0;        // s at the last free tick before the tip attached [m]
+  double jump_off_separation_m = 0.0;       // s at the first tick free again [m]
+  double max_hand_force_N = 0.0;            // largest |f_DM| sent to the hand [N]
   std::size_t contact_ticks = 0;
   JumpPrediction predicted;
-  runtime::StackConfig stack;          // the stack the run used (device "replay" over session.tnrec repeats it)
+  runtime::StackConfig stack;  // the stack the run used (device "replay" over session.tnrec repeats it)
 };
 
 // Runs touch-z; writes trace.csv, summary.json, force.png and session.tnrec into `out`
@@ -63,8 +63,8 @@ struct TouchXyResult {
   double fy_min_N = 0.0, fy_max_N = 0.0;
   double fz_min_N = 0.0, fz_max_N = 0.0;
   std::size_t contact_ticks = 0;
-  Vec3 start_S = Vec3::Zero();            // where the undeflected tip started [m]
-  runtime::StackConfig stack;             // the stack the run used, as for touch-z
+  Vec3 start_S = Vec3::Zero();  // where the undeflected tip started [m]
+  runtime::StackConfig stack;   // the stack the run used, as for touch-z
 };
 
 TouchXyResult run_touch_xy(const ExperimentConfig& config, const std::filesystem::path& out,

@@ -10,15 +10,15 @@
 namespace telenano::experiment {
 
 struct TraceRow {
-  double t = 0.0;                 // loop time [s]
-  Vec3 p_DM = Vec3::Zero();       // master position in D [m]
-  Vec3 p_ST = Vec3::Zero();       // sensed stage (undeflected tip) position in S [m]
-  double deflection = 0.0;        // measured cantilever deflection d_theta [m]
-  Vec3 f_T_S = Vec3::Zero();      // estimated tip force in S [N] (z > 0 repulsive)
-  Vec3 f_DM = Vec3::Zero();       // force sent to the operator's hand in D [N]
-  double gap = 0.0;               // undeflected tip-sample separation g0 along the normal (simulation truth) [m]
-  double base_height = 0.0;       // undeflected tip apex above the start point's surface height (truth) [m]
-  bool contact = false;           // tip attached (contact state)
+  double t = 0.0;             // loop time [s]
+  Vec3 p_DM = Vec3::Zero();   // master position in D [m]
+  Vec3 p_ST = Vec3::Zero();   // sensed stage (undeflected tip) position in S [m]
+  double deflection = 0.0;    // measured cantilever deflection d_theta [m]
+  Vec3 f_T_S = Vec3::Zero();  // estimated tip force in S [N] (z > 0 repulsive)
+  Vec3 f_DM = Vec3::Zero();   // force sent to the operator's hand in D [N]
+  double gap = 0.0;           // undeflected tip-sample separation g0 along the normal (simulation truth) [m]
+  double base_height = 0.0;   // undeflected tip apex above the start point's surface height (truth) [m]
+  bool contact = false;       // tip attached (contact state)
 };
 
 // Advances the stack's session by one tick and returns the row. Not real-time (reads the truth).

@@ -38,17 +38,17 @@ namespace telenano::gui {
 // The mouse and keys over the 3-D view for one frame (from ImGui's io in the
 // window, set directly by the tests).
 struct GuiInput {
-  bool over_view = false;            // the pointer is over the 3-D view, not over a panel
-  double drag_x = 0.0;               // pointer motion since the last frame, right [px]
-  double drag_y = 0.0;               // ... down [px]
-  bool left = false;                 // held: drags the virtual device in x-y (orbits otherwise)
-  bool right = false;                // held: orbits the camera
-  bool middle = false;               // held: pans the camera
-  double wheel = 0.0;                // notches, > 0 up: raises the virtual device, or zooms with ctrl
-  bool shift = false;                // held: the device moves 10x finer
-  bool ctrl = false;                 // held: the wheel zooms
-  bool raise = false, lower = false; // Page Up / Page Down held: the device's height
-  bool clutch = false;               // space held: the clutch button (re-index the master)
+  bool over_view = false;             // the pointer is over the 3-D view, not over a panel
+  double drag_x = 0.0;                // pointer motion since the last frame, right [px]
+  double drag_y = 0.0;                // ... down [px]
+  bool left = false;                  // held: drags the virtual device in x-y (orbits otherwise)
+  bool right = false;                 // held: orbits the camera
+  bool middle = false;                // held: pans the camera
+  double wheel = 0.0;                 // notches, > 0 up: raises the virtual device, or zooms with ctrl
+  bool shift = false;                 // held: the device moves 10x finer
+  bool ctrl = false;                  // held: the wheel zooms
+  bool raise = false, lower = false;  // Page Up / Page Down held: the device's height
+  bool clutch = false;                // space held: the clutch button (re-index the master)
 };
 
 // Where the 3-D view sits in the window: right of the panel column, above
@@ -60,7 +60,7 @@ struct ViewRect {
 ViewRect view_rect(int width, int height) noexcept;
 
 struct GuiOptions {
-  bool start_session = true;  // run the haptic thread (tests of the panels alone may not)
+  bool start_session = true;                    // run the haptic thread (tests of the panels alone may not)
   std::vector<experiment::Runner> experiments;  // what the Experiments panel offers (empty: no panel)
   // A session built outside the GUI (telenano master: a slave station over
   // DDS), shown and driven instead of a stack of the GUI's own; it must
@@ -170,11 +170,11 @@ class GuiApp {
   void panel_loop_times();
   void window_plots(float x, float y, float w, float h);
 
-  GuiSettings settings_;   // in use by the running stack
-  GuiSettings edit_;       // what the panels show and change before "Apply"
+  GuiSettings settings_;  // in use by the running stack
+  GuiSettings edit_;      // what the panels show and change before "Apply"
   GuiOptions options_;
-  std::unique_ptr<StackSession> own_;  // the GUI's own stack, when not external
-  GuiSession* session_ = nullptr;      // own_ or options_.external_session
+  std::unique_ptr<StackSession> own_;                               // the GUI's own stack, when not external
+  GuiSession* session_ = nullptr;                                   // own_ or options_.external_session
   std::unique_ptr<deformation::SurfaceDeformer> display_deformer_;  // replays the session's dent events
   std::unique_ptr<runtime::Recorder> recorder_;
   std::string levelled_file_;  // the levelled scan written for the stack ("" when none)
@@ -188,7 +188,7 @@ class GuiApp {
   double tip_radius_ = 30e-9;  // the stack's tip radius, shown in the probe panel [m]
   std::string error_;
   std::string record_path_ = "session.tnrec";
-  std::string surface_edit_;   // the surface field's text
+  std::string surface_edit_;     // the surface field's text
   std::uint64_t last_tick_ = 0;  // tick of the snapshot last plotted
   std::uint64_t dents_shown_ = 0;
   int width_ = 1, height_ = 1;
@@ -197,12 +197,12 @@ class GuiApp {
   GuiExperimentRunner runner_;
   std::unique_ptr<viewer::ImageTexture> figure_;  // of the last finished run
   std::string experiment_status_;
-  std::string experiment_pick_;    // the panel's choice (a name in options_.experiments)
-  std::string experiment_config_;  // its config field ("" : the paper's values)
-  std::string experiment_out_;     // its output folder field
-  std::string run_out_;            // the folder of the run started last
-  bool experiments_open_ = false;  // open the panel's header at the next frame (a run started)
-  bool scroll_to_results_ = false; // scroll the column to the results at the next frame (a run ended)
+  std::string experiment_pick_;     // the panel's choice (a name in options_.experiments)
+  std::string experiment_config_;   // its config field ("" : the paper's values)
+  std::string experiment_out_;      // its output folder field
+  std::string run_out_;             // the folder of the run started last
+  bool experiments_open_ = false;   // open the panel's header at the next frame (a run started)
+  bool scroll_to_results_ = false;  // scroll the column to the results at the next frame (a run ended)
 };
 
 }  // namespace telenano::gui

@@ -52,7 +52,7 @@ class GuiExperimentRunner {
   State state() const noexcept { return state_; }
   bool running() const noexcept { return state_ == State::kRunning; }
   double progress() const noexcept { return progress_.load(std::memory_order_relaxed); }  // [0, 1]
-  const std::string& name() const noexcept { return name_; }  // of the last run started
+  const std::string& name() const noexcept { return name_; }                              // of the last run started
   // The last finished run's outcome (finished only).
   const std::optional<experiment::RunOutcome>& outcome() const noexcept { return outcome_; }
   // Why the last run failed (failed only), naming the experiment.

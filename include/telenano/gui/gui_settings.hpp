@@ -13,14 +13,14 @@
 namespace telenano::gui {
 
 struct GuiSettings {
-  runtime::StackConfig stack;              // surface spec, device, scaling, session rate, AFM
+  runtime::StackConfig stack;                              // surface spec, device, scaling, session rate, AFM
   viewer::Levelling levelling = viewer::Levelling::kNone;  // applied to the scan before the slave touches it
-  std::string tip_material = "Si";         // physics materials table: elastic constants of the tip
-  std::string sample_material = "Si";      // ... and of the sample
-  double servo_bandwidth_ratio = 2.0;      // stage servo closed loop / axis resonance [-], > 0
-  double servo_zeta = 0.7;                 // its damping ratio [-], > 0
-  bool instrument_from_stack = false;      // keep stack's own contact pair and stage gains (a replayed
-                                           // experiment: bit for bit), not the materials and servo above
+  std::string tip_material = "Si";                         // physics materials table: elastic constants of the tip
+  std::string sample_material = "Si";                      // ... and of the sample
+  double servo_bandwidth_ratio = 2.0;                      // stage servo closed loop / axis resonance [-], > 0
+  double servo_zeta = 0.7;                                 // its damping ratio [-], > 0
+  bool instrument_from_stack = false;                      // keep stack's own contact pair and stage gains (a replayed
+                                       // experiment: bit for bit), not the materials and servo above
 };
 
 // The GUI's start: the virtual device (the mouse), the paper's scaling and

@@ -16,17 +16,17 @@
 namespace telenano::gui {
 
 struct GuiWindowOptions {
-  int width = 1400, height = 900;  // initial window size [px]
-  double seconds = 0.0;            // close by itself after this long [s] (after `experiment` has ended,
-                                   // when one is started); 0: when the user closes it
-  std::string screenshot;          // before closing, write the last frame to this PNG ("" : none)
-  bool view_2d = false;            // start in the 2-D view
-  std::string palette = "gold";    // palette at the start (palette.hpp names)
+  int width = 1400, height = 900;               // initial window size [px]
+  double seconds = 0.0;                         // close by itself after this long [s] (after `experiment` has ended,
+                                                // when one is started); 0: when the user closes it
+  std::string screenshot;                       // before closing, write the last frame to this PNG ("" : none)
+  bool view_2d = false;                         // start in the 2-D view
+  std::string palette = "gold";                 // palette at the start (palette.hpp names)
   std::vector<experiment::Runner> experiments;  // the Experiments panel's choice (GuiOptions::experiments)
-  std::string experiment;          // run this one at the start ("" : none)
-  std::string experiment_config;   // its TOML file ("" : the paper's values)
-  std::string experiment_out;      // its output folder
-  GuiSession* external_session = nullptr;  // GuiOptions::external_session
+  std::string experiment;                       // run this one at the start ("" : none)
+  std::string experiment_config;                // its TOML file ("" : the paper's values)
+  std::string experiment_out;                   // its output folder
+  GuiSession* external_session = nullptr;       // GuiOptions::external_session
   // Polled once a frame: true closes the window as if the user had (after the
   // screenshot, when one is asked for). Empty: only the user or `seconds`.
   std::function<bool()> should_close;

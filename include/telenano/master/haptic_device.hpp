@@ -46,28 +46,28 @@ inline constexpr std::uint32_t kButtonClutch = 1u << 1;   // held: indexing, the
 // What a device can do, at least as much as OpenHaptics' HD_NOMINAL_* queries
 // and CHAI3D's cHapticDeviceInfo report. Read-only after construction.
 struct DeviceSpec {
-  std::string_view model;                      // vendor model name; views static storage or the device's own
-  int dof_sensed = 3;                          // sensed degrees of freedom (3 = position only, 6 = with gimbal)
-  int dof_actuated = 3;                        // force-feedback degrees of freedom
-  std::array<double, 3> workspace_size{};      // usable workspace box along x, y, z of D [m]
-  double workspace_radius = 0.0;               // radius of the largest sphere inside that box [m]
-  double max_force = 0.0;                      // peak force at the nominal position [N]
-  double max_continuous_force = 0.0;           // force sustainable indefinitely (24 h rating) [N]
-  double max_stiffness = 0.0;                  // highest stable closed-loop stiffness at servo_rate, weakest axis [N/m]
-  double max_damping = 0.0;                    // highest stable closed-loop damping at servo_rate [N s/m]
-  double servo_rate = 1000.0;                  // rate the device's servo loop runs at [Hz]
-  double position_resolution = 0.0;           // nominal position resolution [m]
-  double apparent_mass = 0.0;                  // apparent mass at the stylus tip [kg] (0 when unknown)
+  std::string_view model;                  // vendor model name; views static storage or the device's own
+  int dof_sensed = 3;                      // sensed degrees of freedom (3 = position only, 6 = with gimbal)
+  int dof_actuated = 3;                    // force-feedback degrees of freedom
+  std::array<double, 3> workspace_size{};  // usable workspace box along x, y, z of D [m]
+  double workspace_radius = 0.0;           // radius of the largest sphere inside that box [m]
+  double max_force = 0.0;                  // peak force at the nominal position [N]
+  double max_continuous_force = 0.0;       // force sustainable indefinitely (24 h rating) [N]
+  double max_stiffness = 0.0;              // highest stable closed-loop stiffness at servo_rate, weakest axis [N/m]
+  double max_damping = 0.0;                // highest stable closed-loop damping at servo_rate [N s/m]
+  double servo_rate = 1000.0;              // rate the device's servo loop runs at [Hz]
+  double position_resolution = 0.0;        // nominal position resolution [m]
+  double apparent_mass = 0.0;              // apparent mass at the stylus tip [kg] (0 when unknown)
 };
 
 // One sample of the device, filled by read().
 struct DeviceState {
-  double t = 0.0;                  // device time of this sample, from its own clock or accumulated dt [s]
-  std::uint64_t sequence = 0;      // advances by one for every fresh sample; a stuck value means no new data
-  Vec3 p_DM = Vec3::Zero();        // stylus position in D [m]
-  Vec3 v_DM = Vec3::Zero();        // stylus velocity in D [m/s]
-  std::uint32_t buttons = 0;       // kButton* bits
-  bool forces_enabled = false;     // whether the device currently renders forces
+  double t = 0.0;               // device time of this sample, from its own clock or accumulated dt [s]
+  std::uint64_t sequence = 0;   // advances by one for every fresh sample; a stuck value means no new data
+  Vec3 p_DM = Vec3::Zero();     // stylus position in D [m]
+  Vec3 v_DM = Vec3::Zero();     // stylus velocity in D [m/s]
+  std::uint32_t buttons = 0;    // kButton* bits
+  bool forces_enabled = false;  // whether the device currently renders forces
 };
 
 // Counters of problems seen on the real-time path (MuJoCo-style warnings).

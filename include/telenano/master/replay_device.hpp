@@ -19,10 +19,10 @@
 namespace telenano::master {
 
 struct ReplayFrame {
-  double t = 0.0;              // sample time [s]
-  Vec3 p_DM = Vec3::Zero();    // stylus position [m]
-  Vec3 v_DM = Vec3::Zero();    // stylus velocity [m/s]
-  std::uint32_t buttons = 0;   // kButton* bits
+  double t = 0.0;             // sample time [s]
+  Vec3 p_DM = Vec3::Zero();   // stylus position [m]
+  Vec3 v_DM = Vec3::Zero();   // stylus velocity [m/s]
+  std::uint32_t buttons = 0;  // kButton* bits
 };
 
 class ReplayDevice final : public HapticDevice {

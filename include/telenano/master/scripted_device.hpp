@@ -16,9 +16,9 @@ namespace telenano::master {
 
 // One point of a trajectory.
 struct Waypoint {
-  double t = 0.0;                             // time [s]
-  Vec3 p_DM = Vec3::Zero();                   // stylus position in D [m]
-  std::uint32_t buttons = kButtonDeadman;     // buttons held from this waypoint on
+  double t = 0.0;                          // time [s]
+  Vec3 p_DM = Vec3::Zero();                // stylus position in D [m]
+  std::uint32_t buttons = kButtonDeadman;  // buttons held from this waypoint on
 };
 
 // What a trajectory says at one instant.
@@ -52,16 +52,15 @@ class Trajectory {
   // Approach-retract along -y of D (down for a PHANToM): from p_start go down
   // by `depth` [m] in `approach_time` [s], hold `hold_time` [s], come back in
   // `retract_time` [s].
-  static Trajectory approach_retract(const Vec3& p_start, double depth, double approach_time,
-                                     double hold_time, double retract_time);
+  static Trajectory approach_retract(const Vec3& p_start, double depth, double approach_time, double hold_time,
+                                     double retract_time);
   // Lateral sweep along x of D: `cycles` triangle periods of amplitude
   // +-width/2 [m] around p_center, period `period` [s].
   static Trajectory lateral_sweep(const Vec3& p_center, double width, double period, int cycles);
   // Raster in the horizontal x-z plane of D: `lines` lines of length `width`
   // [m] along x, each taking `line_time` [s], stepping by height/(lines-1) [m]
   // along z between lines (boustrophedon), starting at p_corner.
-  static Trajectory raster(const Vec3& p_corner, double width, double height, int lines,
-                           double line_time);
+  static Trajectory raster(const Vec3& p_corner, double width, double height, int lines, double line_time);
 
  private:
   std::vector<Waypoint> waypoints_;

@@ -29,8 +29,8 @@ class SimulatedHand final : public HapticDevice {
   // The hand starts at rest at the trajectory's first point (or at p0_DM
   // when there is no trajectory). Throws InvalidParameter for a non-positive
   // mass, negative stiffness/damping or a bad spec.
-  SimulatedHand(const HandParams& hand, std::optional<Trajectory> intent,
-                const Vec3& p0_DM = Vec3::Zero(), const DeviceSpec& spec = scripted_device_spec());
+  SimulatedHand(const HandParams& hand, std::optional<Trajectory> intent, const Vec3& p0_DM = Vec3::Zero(),
+                const DeviceSpec& spec = scripted_device_spec());
 
   // Real-time: moves the intended position (ignored while a trajectory
   // drives the hand). Buttons are set with set_buttons().

@@ -33,8 +33,7 @@ DeviceSpec virtual_device_spec();
 class VirtualDevice final : public HapticDevice {
  public:
   // Throws InvalidParameter for non-positive stiffness/mass/damping ratio.
-  explicit VirtualDevice(const VirtualDeviceParams& params = {},
-                         const DeviceSpec& spec = virtual_device_spec());
+  explicit VirtualDevice(const VirtualDeviceParams& params = {}, const DeviceSpec& spec = virtual_device_spec());
 
   // GUI thread: where the mouse/keyboard put the cursor, in D [m]
   // (non-finite input is ignored). Real-time safe.

@@ -79,8 +79,8 @@ class CommandValidator {
   CommandLimits limits_;
   std::int64_t session_timeout_ns_ = 0;
   // Network-thread state.
-  std::uint64_t session_ = 0;        // the master followed (0: none yet)
-  std::uint64_t last_seq_ = 0;       // its last accepted seq
+  std::uint64_t session_ = 0;   // the master followed (0: none yet)
+  std::uint64_t last_seq_ = 0;  // its last accepted seq
   std::int64_t last_accept_ns_ = 0;
   double tokens_ = 0.0;
   std::int64_t last_refill_ns_ = 0;

@@ -18,13 +18,13 @@
 namespace telenano::net {
 
 struct DomainParams {
-  std::uint32_t domain_id = 0;           // DDS domain (ROS_DOMAIN_ID), 0 .. 232
-  std::string ns = "telenano";           // topic namespace: rt/<ns>/slave/state, ...
-  std::vector<std::string> interfaces;   // IPv4 addresses of the interfaces to use
-  std::vector<std::string> peers;        // unicast discovery peers (IPv4 addresses or host names)
-  bool use_environment = true;           // a set CYCLONEDDS_URI wins when interfaces and peers are empty
-  int thread_priority = 0;               // SCHED_FIFO priority of DDS's receive and delivery threads,
-                                         // 0 .. 99 (0: normal scheduling; dropped when not permitted)
+  std::uint32_t domain_id = 0;          // DDS domain (ROS_DOMAIN_ID), 0 .. 232
+  std::string ns = "telenano";          // topic namespace: rt/<ns>/slave/state, ...
+  std::vector<std::string> interfaces;  // IPv4 addresses of the interfaces to use
+  std::vector<std::string> peers;       // unicast discovery peers (IPv4 addresses or host names)
+  bool use_environment = true;          // a set CYCLONEDDS_URI wins when interfaces and peers are empty
+  int thread_priority = 0;              // SCHED_FIFO priority of DDS's receive and delivery threads,
+                                        // 0 .. 99 (0: normal scheduling; dropped when not permitted)
 };
 
 // Validates the parameters (InvalidParameter naming "domain_id", "namespace",
@@ -45,14 +45,14 @@ std::string config_source(const DomainParams& params);
 
 // Topic names of one namespace (ROS 2 convention: "rt/" + the ROS name).
 struct TopicNames {
-  std::string stage_command;   // rt/<ns>/master/stage_command
-  std::string master_state;    // rt/<ns>/master/state
-  std::string master_config;   // rt/<ns>/master/config
-  std::string request;         // rt/<ns>/master/request
-  std::string slave_state;     // rt/<ns>/slave/state
-  std::string slave_config;    // rt/<ns>/slave/config
-  std::string tip_position;    // rt/<ns>/slave/tip_position (geometry_msgs/PointStamped)
-  std::string tip_wrench;      // rt/<ns>/slave/tip_wrench (geometry_msgs/WrenchStamped)
+  std::string stage_command;  // rt/<ns>/master/stage_command
+  std::string master_state;   // rt/<ns>/master/state
+  std::string master_config;  // rt/<ns>/master/config
+  std::string request;        // rt/<ns>/master/request
+  std::string slave_state;    // rt/<ns>/slave/state
+  std::string slave_config;   // rt/<ns>/slave/config
+  std::string tip_position;   // rt/<ns>/slave/tip_position (geometry_msgs/PointStamped)
+  std::string tip_wrench;     // rt/<ns>/slave/tip_wrench (geometry_msgs/WrenchStamped)
 };
 TopicNames topic_names(const std::string& ns);
 

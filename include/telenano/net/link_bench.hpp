@@ -25,10 +25,10 @@ struct LinkBenchParams {
   std::uint64_t count = 10000;  // commands to exchange, in [100, 1e7]
   double rate_hz = 1000.0;      // [Hz], in [100, 20000]
   bool baseline = true;
-  bool realtime = true;         // SCHED_FIFO for both stations' loops
-  DomainParams domain;          // both processes' (the DDS thread priority included)
+  bool realtime = true;  // SCHED_FIFO for both stations' loops
+  DomainParams domain;   // both processes' (the DDS thread priority included)
   LinkParams link;
-  int network_priority = 0;     // the master's network thread under SCHED_FIFO (0: normal scheduling)
+  int network_priority = 0;  // the master's network thread under SCHED_FIFO (0: normal scheduling)
 };
 
 // The slave station's own figures, reported by the child once it stopped.

@@ -26,21 +26,21 @@ void validate(const LinkParams& params);
 
 // A copy of the statistics at one moment.
 struct LinkSnapshot {
-  std::uint64_t sent = 0;          // messages written to the peer
-  std::uint64_t received = 0;      // messages that arrived from the peer
-  std::uint64_t lost = 0;          // sequence numbers that never arrived
-  std::uint64_t late = 0;          // arrivals older than one already seen (reordered or repeated)
-  std::uint64_t gaps = 0;          // arrivals more than `gap` after the previous one
-  std::uint64_t link_losses = 0;   // times nothing arrived for `timeout` (unannounced)
-  std::uint64_t closes = 0;        // times the peer announced its end and then went quiet
-  std::uint64_t reconnects = 0;    // times messages came back after a link loss
-  std::uint64_t peer_sessions = 0; // peer runs seen (a restarted peer is a new one)
-  double max_gap = 0.0;            // longest time between two arrivals [s]
-  bool up = false;                 // a message arrived within `timeout`
-  std::uint64_t rtt_count = 0;     // round trips measured
-  double rtt_p50 = 0.0;            // [s]
-  double rtt_p99 = 0.0;            // [s]
-  double rtt_max = 0.0;            // [s]
+  std::uint64_t sent = 0;           // messages written to the peer
+  std::uint64_t received = 0;       // messages that arrived from the peer
+  std::uint64_t lost = 0;           // sequence numbers that never arrived
+  std::uint64_t late = 0;           // arrivals older than one already seen (reordered or repeated)
+  std::uint64_t gaps = 0;           // arrivals more than `gap` after the previous one
+  std::uint64_t link_losses = 0;    // times nothing arrived for `timeout` (unannounced)
+  std::uint64_t closes = 0;         // times the peer announced its end and then went quiet
+  std::uint64_t reconnects = 0;     // times messages came back after a link loss
+  std::uint64_t peer_sessions = 0;  // peer runs seen (a restarted peer is a new one)
+  double max_gap = 0.0;             // longest time between two arrivals [s]
+  bool up = false;                  // a message arrived within `timeout`
+  std::uint64_t rtt_count = 0;      // round trips measured
+  double rtt_p50 = 0.0;             // [s]
+  double rtt_p99 = 0.0;             // [s]
+  double rtt_max = 0.0;             // [s]
 };
 
 class LinkMonitor {

@@ -42,11 +42,11 @@ struct MasterStationParams {
   // (rate_hz, realtime, duration, stop_when_device_finishes). The surface and
   // instrument fields belong to the slave station and are not used.
   runtime::StackConfig stack;
-  RemoteSlaveParams remote;        // link timeout, network thread; rate_hz is taken from stack.session
-  double fade = 15e-3;             // force fade before the link timeout [s], in [0, link.timeout]
-  double connect_timeout = 10.0;   // wait this long for the slave station [s]
-  bool publish_state = true;       // MasterState for viewers
-  double state_rate_hz = 100.0;    // its rate [Hz], in [1, 1000]
+  RemoteSlaveParams remote;       // link timeout, network thread; rate_hz is taken from stack.session
+  double fade = 15e-3;            // force fade before the link timeout [s], in [0, link.timeout]
+  double connect_timeout = 10.0;  // wait this long for the slave station [s]
+  bool publish_state = true;      // MasterState for viewers
+  double state_rate_hz = 100.0;   // its rate [Hz], in [1, 1000]
 };
 
 class MasterStation {

@@ -19,14 +19,14 @@
 
 namespace telenano::net {
 
-inline constexpr std::size_t kFrameIdCapacity = 16;  // frame_id characters kept, with the NUL
+inline constexpr std::size_t kFrameIdCapacity = 16;    // frame_id characters kept, with the NUL
 inline constexpr const char* kSampleFrame = "sample";  // frame S
 inline constexpr const char* kDeviceFrame = "device";  // frame D
 
 // std_msgs/Header.
 struct Header {
-  std::int32_t sec = 0;        // stamp: seconds since the Unix epoch
-  std::uint32_t nanosec = 0;   // and nanoseconds, [0, 1e9)
+  std::int32_t sec = 0;                  // stamp: seconds since the Unix epoch
+  std::uint32_t nanosec = 0;             // and nanoseconds, [0, 1e9)
   char frame_id[kFrameIdCapacity] = {};  // NUL-terminated, truncated
 };
 
@@ -41,34 +41,34 @@ std::int64_t monotonic_ns() noexcept;
 // so a round trip is measured on one clock:
 //   rtt = receive time - echo_sent_ns - echo_dwell_ns.
 struct LinkStamp {
-  std::uint64_t session = 0;        // random id of the sender's run (never 0)
-  std::uint64_t seq = 0;            // 1, 2, 3, ... per message written on this topic
-  std::int64_t sent_ns = 0;         // sender's monotonic clock at the write [ns]
-  std::uint64_t echo_seq = 0;       // seq of the newest peer message received (0: none yet)
-  std::int64_t echo_sent_ns = 0;    // its sent_ns as the peer wrote it [ns, the peer's clock]
-  std::int64_t echo_dwell_ns = 0;   // how long this side held it before this write [ns]
+  std::uint64_t session = 0;       // random id of the sender's run (never 0)
+  std::uint64_t seq = 0;           // 1, 2, 3, ... per message written on this topic
+  std::int64_t sent_ns = 0;        // sender's monotonic clock at the write [ns]
+  std::uint64_t echo_seq = 0;      // seq of the newest peer message received (0: none yet)
+  std::int64_t echo_sent_ns = 0;   // its sent_ns as the peer wrote it [ns, the peer's clock]
+  std::int64_t echo_dwell_ns = 0;  // how long this side held it before this write [ns]
 };
 
 // Master -> slave, every haptic tick (rt/<ns>/master/stage_command).
 struct CommandMessage {
-  Header header;                    // frame "sample"
+  Header header;  // frame "sample"
   LinkStamp link;
-  control::StageCommand command;    // p_ST_ref [m], v_ST_ref [m/s], u_S [N], hold
+  control::StageCommand command;  // p_ST_ref [m], v_ST_ref [m/s], u_S [N], hold
 };
 
 // Slave -> master and viewers (rt/<ns>/slave/state).
 struct StateMessage {
-  Header header;                     // frame "sample"
+  Header header;  // frame "sample"
   LinkStamp link;
-  slave::SlaveReading reading;       // t [s], sequence, p_ST, v_ST, voltages, deflections, f_T_S, contact
-  std::uint32_t status_flags = 0;    // slave::status_flags bits of the last step
+  slave::SlaveReading reading;     // t [s], sequence, p_ST, v_ST, voltages, deflections, f_T_S, contact
+  std::uint32_t status_flags = 0;  // slave::status_flags bits of the last step
   slave::SlaveFault fault = slave::SlaveFault::kNone;
-  double max_force = 0.0;            // Fz_max [N]
-  double peak_force = 0.0;           // largest |F| so far [N]
-  bool indenting = false;            // `indentation` holds the tip's dent
+  double max_force = 0.0;   // Fz_max [N]
+  double peak_force = 0.0;  // largest |F| so far [N]
+  bool indenting = false;   // `indentation` holds the tip's dent
   slave::TipIndentation indentation;
-  bool holding = true;               // no valid command within the link timeout: the stage is held
-  double setpoint_age = 0.0;         // time since the last valid command [s]
+  bool holding = true;        // no valid command within the link timeout: the stage is held
+  double setpoint_age = 0.0;  // time since the last valid command [s]
   std::uint64_t commands_accepted = 0;
   std::uint64_t commands_rejected = 0;
 };
@@ -77,25 +77,25 @@ struct StateMessage {
 struct StationConfigMessage {
   Header header;
   std::uint64_t session = 0;
-  std::string surface;               // the scan's spec
+  std::string surface;  // the scan's spec
   std::string surface_format;
   std::uint32_t scan_xres = 0;
   std::uint32_t scan_yres = 0;
-  double scan_xreal = 0.0;           // [m]
-  double scan_yreal = 0.0;           // [m]
-  double rate_hz = 0.0;              // the station's loop rate [Hz]
-  std::uint32_t substeps = 0;        // physics substeps per loop tick
-  double link_timeout = 0.0;         // [s]
-  Vec3 range_min = Vec3::Zero();     // lowest accepted p_ST_ref in S [m]
-  Vec3 range_max = Vec3::Zero();     // highest accepted p_ST_ref in S [m]
-  double max_speed = 0.0;            // setpoint rate limit per axis [m/s]
-  double max_velocity = 0.0;         // largest accepted |v_ST_ref| per axis [m/s]
-  double max_actuation = 0.0;        // largest accepted |u_S| per axis [N]
-  double max_force = 0.0;            // Fz_max [N]
-  Vec3 start = Vec3::Zero();         // surface point the tip started over, in S [m]
-  std::int32_t surface_channel = -1; // the scan's channel id (-1: the first height channel)
-  double kz = 0.0;                   // cantilever normal stiffness [N/m]
-  double tip_radius = 0.0;           // [m]
+  double scan_xreal = 0.0;            // [m]
+  double scan_yreal = 0.0;            // [m]
+  double rate_hz = 0.0;               // the station's loop rate [Hz]
+  std::uint32_t substeps = 0;         // physics substeps per loop tick
+  double link_timeout = 0.0;          // [s]
+  Vec3 range_min = Vec3::Zero();      // lowest accepted p_ST_ref in S [m]
+  Vec3 range_max = Vec3::Zero();      // highest accepted p_ST_ref in S [m]
+  double max_speed = 0.0;             // setpoint rate limit per axis [m/s]
+  double max_velocity = 0.0;          // largest accepted |v_ST_ref| per axis [m/s]
+  double max_actuation = 0.0;         // largest accepted |u_S| per axis [N]
+  double max_force = 0.0;             // Fz_max [N]
+  Vec3 start = Vec3::Zero();          // surface point the tip started over, in S [m]
+  std::int32_t surface_channel = -1;  // the scan's channel id (-1: the first height channel)
+  double kz = 0.0;                    // cantilever normal stiffness [N/m]
+  double tip_radius = 0.0;            // [m]
 };
 
 enum class RequestCode : std::uint32_t {
@@ -114,21 +114,21 @@ struct RequestMessage {
 
 // Master -> viewers (rt/<ns>/master/state), decimated from the haptic rate.
 struct MasterStateMessage {
-  Header header;                     // frame "device"
+  Header header;  // frame "device"
   std::uint64_t session = 0;
   std::uint64_t tick = 0;
-  double t = 0.0;                    // loop time [s]
-  Vec3 p_DM = Vec3::Zero();          // stylus in D [m]
-  Vec3 v_DM = Vec3::Zero();          // [m/s]
-  Vec3 f_DM = Vec3::Zero();          // force on the hand in D [N]
-  Vec3 p_ST_ref = Vec3::Zero();      // setpoint sent, in S [m]
+  double t = 0.0;                // loop time [s]
+  Vec3 p_DM = Vec3::Zero();      // stylus in D [m]
+  Vec3 v_DM = Vec3::Zero();      // [m/s]
+  Vec3 f_DM = Vec3::Zero();      // force on the hand in D [N]
+  Vec3 p_ST_ref = Vec3::Zero();  // setpoint sent, in S [m]
   std::uint32_t buttons = 0;
   bool forces_enabled = false;
-  std::uint8_t control_status = 0;   // control::ControlStatus
-  std::uint32_t control_flags = 0;   // control::flags bits
-  double passivity_energy = 0.0;     // [J]
-  double rtt_p50 = 0.0;              // link round trip so far [s]
-  double rtt_p99 = 0.0;              // [s]
+  std::uint8_t control_status = 0;  // control::ControlStatus
+  std::uint32_t control_flags = 0;  // control::flags bits
+  double passivity_energy = 0.0;    // [J]
+  double rtt_p50 = 0.0;             // link round trip so far [s]
+  double rtt_p99 = 0.0;             // [s]
   std::uint64_t link_losses = 0;
 };
 
@@ -138,25 +138,25 @@ struct MasterConfigMessage {
   std::uint64_t session = 0;
   std::string device;
   std::string device_model;
-  double rate_hz = 0.0;              // [Hz]
+  double rate_hz = 0.0;  // [Hz]
   std::string architecture;
-  double position_scale = 0.0;       // alpha_p [-]
-  double force_scale = 0.0;          // alpha_f [-]
+  double position_scale = 0.0;  // alpha_p [-]
+  double force_scale = 0.0;     // alpha_f [-]
   bool passivity = false;
-  double link_timeout = 0.0;         // [s]
+  double link_timeout = 0.0;  // [s]
 };
 
 // geometry_msgs/PointStamped (rt/<ns>/slave/tip_position).
 struct PointStampedMessage {
   Header header;
-  Vec3 point = Vec3::Zero();         // [m]
+  Vec3 point = Vec3::Zero();  // [m]
 };
 
 // geometry_msgs/WrenchStamped (rt/<ns>/slave/tip_wrench).
 struct WrenchStampedMessage {
   Header header;
-  Vec3 force = Vec3::Zero();         // [N]
-  Vec3 torque = Vec3::Zero();        // [N m]
+  Vec3 force = Vec3::Zero();   // [N]
+  Vec3 torque = Vec3::Zero();  // [N m]
 };
 
 // A random, non-zero session id (setup: reads the random device).

@@ -43,11 +43,11 @@
 namespace telenano::net {
 
 struct RemoteSlaveParams {
-  LinkParams link;             // nothing from the station for link.timeout: the link is lost
-  double rate_hz = 1000.0;     // the haptic rate commands come at [Hz], in [100, 20000]
-  double lead = 100e-6;        // the network thread starts looking this long before a command is due [s]
-  double poll = 20e-6;         // and then looks this often [s], in (0, lead]
-  int priority = 0;            // SCHED_FIFO priority of the network thread (0: normal scheduling)
+  LinkParams link;          // nothing from the station for link.timeout: the link is lost
+  double rate_hz = 1000.0;  // the haptic rate commands come at [Hz], in [100, 20000]
+  double lead = 100e-6;     // the network thread starts looking this long before a command is due [s]
+  double poll = 20e-6;      // and then looks this often [s], in (0, lead]
+  int priority = 0;         // SCHED_FIFO priority of the network thread (0: normal scheduling)
 };
 
 // Throws InvalidParameter naming "rate_hz", "lead", "poll" or "priority" (and the link's fields).
@@ -102,8 +102,8 @@ class RemoteSlave final : public slave::Slave {
  private:
   struct Outgoing {
     control::StageCommand command;
-    std::uint64_t count = 0;         // 1, 2, ... per command()
-    std::int64_t produced_ns = 0;    // monotonic time of command()
+    std::uint64_t count = 0;       // 1, 2, ... per command()
+    std::int64_t produced_ns = 0;  // monotonic time of command()
   };
   void on_state() noexcept;
   void run() noexcept;
@@ -119,9 +119,9 @@ class RemoteSlave final : public slave::Slave {
   StateMessage state_;
   std::uint64_t produced_ = 0;
 
-  TripleBuffer<Outgoing> outgoing_;        // haptic thread -> network thread
-  TripleBuffer<StateMessage> incoming_;    // listener -> haptic thread
-  SpscRing<RequestCode> requests_{16};     // control thread -> network thread
+  TripleBuffer<Outgoing> outgoing_;      // haptic thread -> network thread
+  TripleBuffer<StateMessage> incoming_;  // listener -> haptic thread
+  SpscRing<RequestCode> requests_{16};   // control thread -> network thread
 
   // Round trips: the send time of each recent command by seq (written by the
   // network thread, read by the listener).
@@ -132,7 +132,7 @@ class RemoteSlave final : public slave::Slave {
   std::uint64_t echo_seq_ = 0;
   std::int64_t echo_sent_ns_ = 0;
   std::int64_t echo_received_ns_ = 0;
-  std::mutex listener_mutex_;              // serialises listener calls (DDS may use several threads)
+  std::mutex listener_mutex_;  // serialises listener calls (DDS may use several threads)
   std::atomic<bool> have_state_{false};
 
   std::atomic<std::uint64_t> superseded_{0};

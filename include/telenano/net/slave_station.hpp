@@ -53,31 +53,31 @@ struct SlaveStationParams {
   // rate_hz (the station's loop rate), realtime, priority, spin_margin,
   // duration (0: until stop()). Device and controller fields are not used.
   runtime::StackConfig stack;
-  LinkParams link;               // no valid command for link.timeout: the stage is held
-  double max_velocity = 1e-2;    // largest accepted |v_ST_ref| per axis [m/s]
-  double max_actuation = 100.0;  // largest accepted |u_S| per axis [N]
-  double max_command_rate = 0.0; // sustained commands accepted per second [Hz]; 0: twice the loop rate
-  bool ros_mirrors = true;       // publish rt/<ns>/slave/tip_position and tip_wrench
+  LinkParams link;                // no valid command for link.timeout: the stage is held
+  double max_velocity = 1e-2;     // largest accepted |v_ST_ref| per axis [m/s]
+  double max_actuation = 100.0;   // largest accepted |u_S| per axis [N]
+  double max_command_rate = 0.0;  // sustained commands accepted per second [Hz]; 0: twice the loop rate
+  bool ros_mirrors = true;        // publish rt/<ns>/slave/tip_position and tip_wrench
 };
 
 // A copy of the station's figures at one moment.
 struct SlaveStationStats {
   std::uint64_t ticks = 0;
-  std::uint64_t missed = 0;            // deadlines passed without a tick
-  ValidatorCounts commands;            // by verdict
-  LinkSnapshot link;                   // commands as they arrived; round trips of the station's states
-  std::uint64_t holds = 0;             // link losses that made the station hold (not the wait for a first master)
-  std::uint64_t resumes = 0;           // valid commands again after a hold
-  std::uint64_t releases = 0;          // holds after a master announced the end of its session
-  double max_hold_drift = 0.0;         // largest |p_ST - p_ST at the hold's start| while holding [m]
+  std::uint64_t missed = 0;     // deadlines passed without a tick
+  ValidatorCounts commands;     // by verdict
+  LinkSnapshot link;            // commands as they arrived; round trips of the station's states
+  std::uint64_t holds = 0;      // link losses that made the station hold (not the wait for a first master)
+  std::uint64_t resumes = 0;    // valid commands again after a hold
+  std::uint64_t releases = 0;   // holds after a master announced the end of its session
+  double max_hold_drift = 0.0;  // largest |p_ST - p_ST at the hold's start| while holding [m]
   bool holding = true;
-  double fz_min = 0.0;                 // most attractive sensed Fz [N]
-  double fz_max = 0.0;                 // most repulsive sensed Fz [N]
+  double fz_min = 0.0;                       // most attractive sensed Fz [N]
+  double fz_max = 0.0;                       // most repulsive sensed Fz [N]
   std::uint64_t rejected_by_instrument = 0;  // commands the instrument itself refused (non-finite)
-  std::uint64_t stage_clamps = 0;      // setpoints the instrument clamped to its travel
-  std::uint64_t rate_limits = 0;       // substeps in which the instrument rate-limited the setpoint
+  std::uint64_t stage_clamps = 0;            // setpoints the instrument clamped to its travel
+  std::uint64_t rate_limits = 0;             // substeps in which the instrument rate-limited the setpoint
   slave::SlaveFault fault = slave::SlaveFault::kNone;
-  bool stop_requested = false;         // a master asked the station to stop
+  bool stop_requested = false;  // a master asked the station to stop
 };
 
 class SlaveStation {
@@ -143,13 +143,13 @@ class SlaveStation {
   std::uint64_t last_valid_tick_ = 0;
   bool have_command_ = false;
   bool holding_ = true;
-  control::StageCommand command_;   // the last valid command
-  control::StageCommand held_;      // what a hold applies
+  control::StageCommand command_;  // the last valid command
+  control::StageCommand held_;     // what a hold applies
   Vec3 hold_start_p_ = Vec3::Zero();
   // Figures the loop writes (relaxed, one writer) and stats() reads.
   std::atomic<double> max_hold_drift_{0.0}, fz_min_{0.0}, fz_max_{0.0};
   std::atomic<std::uint64_t> holds_{0}, resumes_{0}, releases_{0};
-  bool release_pending_ = false;       // the master followed announced its end
+  bool release_pending_ = false;  // the master followed announced its end
   std::atomic<std::uint64_t> rejected_by_instrument_{0}, stage_clamps_{0}, rate_limits_{0};
   std::atomic<std::uint8_t> fault_{0};
 
@@ -160,7 +160,7 @@ class SlaveStation {
   std::atomic<bool> stop_requested_by_master_{false};
 
   // Network side.
-  std::mutex write_mutex_;        // keeps the state stream's seq in order across the two writers
+  std::mutex write_mutex_;  // keeps the state stream's seq in order across the two writers
   std::uint64_t state_seq_ = 0;
   std::atomic<std::int64_t> last_answer_ns_{0};
   static constexpr std::size_t kSentWindow = 4096;

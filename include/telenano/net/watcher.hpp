@@ -20,22 +20,22 @@
 namespace telenano::net {
 
 struct WatchStats {
-  std::uint64_t slave_states = 0;      // rt/<ns>/slave/state messages received
-  std::uint64_t master_states = 0;     // rt/<ns>/master/state
-  std::uint64_t tip_positions = 0;     // rt/<ns>/slave/tip_position (geometry_msgs/PointStamped)
-  std::uint64_t tip_wrenches = 0;      // rt/<ns>/slave/tip_wrench (geometry_msgs/WrenchStamped)
-  bool have_station = false;           // `station` holds the slave's configuration
-  bool have_master = false;            // `master` holds the master's configuration
+  std::uint64_t slave_states = 0;   // rt/<ns>/slave/state messages received
+  std::uint64_t master_states = 0;  // rt/<ns>/master/state
+  std::uint64_t tip_positions = 0;  // rt/<ns>/slave/tip_position (geometry_msgs/PointStamped)
+  std::uint64_t tip_wrenches = 0;   // rt/<ns>/slave/tip_wrench (geometry_msgs/WrenchStamped)
+  bool have_station = false;        // `station` holds the slave's configuration
+  bool have_master = false;         // `master` holds the master's configuration
   StationConfigMessage station;
   MasterConfigMessage master;
-  StateMessage last_state;             // newest slave state
-  MasterStateMessage last_master;      // newest master state
+  StateMessage last_state;         // newest slave state
+  MasterStateMessage last_master;  // newest master state
   PointStampedMessage last_position;
   WrenchStampedMessage last_wrench;
-  double fz_min = 0.0;                 // most attractive Fz in the slave states seen [N]
-  double fz_max = 0.0;                 // most repulsive [N]
-  double max_hand_force = 0.0;         // largest |f_DM| in the master states seen [N]
-  LinkSnapshot slave_stream;           // the slave state stream as this viewer received it
+  double fz_min = 0.0;          // most attractive Fz in the slave states seen [N]
+  double fz_max = 0.0;          // most repulsive [N]
+  double max_hand_force = 0.0;  // largest |f_DM| in the master states seen [N]
+  LinkSnapshot slave_stream;    // the slave state stream as this viewer received it
 };
 
 class Watcher {

@@ -14,16 +14,16 @@ namespace telenano::physics {
 // both are: the paper's worked example uses a calibrated kz = 8 N/m while
 // eq. 1 with E = 169 GPa gives ~15 N/m).
 struct CantileverParameters {
-  double length = 0.0;      // l [m]
-  double width = 0.0;       // w [m]
-  double thickness = 0.0;   // t [m]
-  double tip_height = 0.0;  // H [m]
-  double tilt = 0.0;        // theta [rad], in [0, pi/2)
-  double poisson = 0.27;    // nu [-], in (-1, 0.5); enters k_phi only
-  std::optional<double> kz;               // normal stiffness [N/m] (else eq. 1)
-  std::optional<double> youngs_modulus;   // E [Pa]
-  std::optional<double> yield_strength;   // Sy [Pa] (failure limits, eq. 3)
-  std::optional<double> density;          // rho [kg/m^3] (resonance)
+  double length = 0.0;                   // l [m]
+  double width = 0.0;                    // w [m]
+  double thickness = 0.0;                // t [m]
+  double tip_height = 0.0;               // H [m]
+  double tilt = 0.0;                     // theta [rad], in [0, pi/2)
+  double poisson = 0.27;                 // nu [-], in (-1, 0.5); enters k_phi only
+  std::optional<double> kz;              // normal stiffness [N/m] (else eq. 1)
+  std::optional<double> youngs_modulus;  // E [Pa]
+  std::optional<double> yield_strength;  // Sy [Pa] (failure limits, eq. 3)
+  std::optional<double> density;         // rho [kg/m^3] (resonance)
 };
 
 // Read-only cantilever model. The constructor validates (throws
@@ -35,12 +35,12 @@ class Cantilever {
   explicit Cantilever(const CantileverParameters& params);
 
   const CantileverParameters& parameters() const noexcept { return p_; }
-  double kz() const noexcept { return kz_; }    // normal stiffness [N/m]
-  double S() const noexcept { return S_; }      // structural constant H/l [-]
-  double kxz() const noexcept { return kxz_; }  // coupled x-z stiffness (2/(3S)) kz [N/m]
+  double kz() const noexcept { return kz_; }       // normal stiffness [N/m]
+  double S() const noexcept { return S_; }         // structural constant H/l [-]
+  double kxz() const noexcept { return kxz_; }     // coupled x-z stiffness (2/(3S)) kz [N/m]
   double k_phi() const noexcept { return kphi_; }  // torsional, 2/(3(1+nu)S^2) kz [N/m]
-  double ky() const noexcept { return ky_; }    // lateral bending, (w/t)^2 kz [N/m]
-  double kx() const noexcept { return kx_; }    // axial, kz/(3 S^2) [N/m]
+  double ky() const noexcept { return ky_; }       // lateral bending, (w/t)^2 kz [N/m]
+  double kx() const noexcept { return kx_; }       // axial, kz/(3 S^2) [N/m]
 
   // eq. 2 coefficients: d_theta = dtheta_per_fx Fx + dtheta_per_fz Fz [m/N].
   double dtheta_per_fx() const noexcept { return dfx_; }  // sin/kz + cos/kxz
@@ -73,10 +73,8 @@ class Cantilever {
 };
 
 // Eq. 1: kz = E w t^3 / (4 l^3) [N/m] (no validation, real-time safe).
-constexpr double rectangular_kz(double youngs_modulus, double width, double thickness,
-                                double length) noexcept {
-  return youngs_modulus * width * thickness * thickness * thickness /
-         (4.0 * length * length * length);
+constexpr double rectangular_kz(double youngs_modulus, double width, double thickness, double length) noexcept {
+  return youngs_modulus * width * thickness * thickness * thickness / (4.0 * length * length * length);
 }
 
 }  // namespace telenano::physics

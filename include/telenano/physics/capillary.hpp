@@ -28,8 +28,8 @@ struct CapillaryParameters {
 class CapillarySpherePlane {
  public:
   explicit CapillarySpherePlane(const CapillaryParameters& params);
-  double kelvin_radius() const noexcept { return kelvin_radius_; }   // r_K [m], < 0
-  double max_gap() const noexcept { return max_gap_; }               // D_max [m]
+  double kelvin_radius() const noexcept { return kelvin_radius_; }  // r_K [m], < 0
+  double max_gap() const noexcept { return max_gap_; }              // D_max [m]
   // Force [N] at gap D [m]; gaps <= 0 (contact) give the D = 0 force; D >=
   // D_max and NaN give 0 (no meniscus). Real-time safe.
   double force(double gap) const noexcept;

@@ -28,13 +28,11 @@ struct ElasticBody {
 // 1/E* = (1 - nu1^2)/E1 + (1 - nu2^2)/E2. Validates both bodies (not
 // real-time safe): throws InvalidParameter naming `name1`/`name2` + ".E" or
 // ".nu" for E <= 0, nu outside (-1, 0.5) or NaN.
-double reduced_modulus(const ElasticBody& body1, const ElasticBody& body2,
-                       const char* name1 = "body1", const char* name2 = "body2");
+double reduced_modulus(const ElasticBody& body1, const ElasticBody& body2, const char* name1 = "body1",
+                       const char* name2 = "body2");
 
 // K = (4/3) E* [Pa], the stiffness constant of Johnson-Greenwood's units.
-constexpr double contact_modulus_K(double reduced_modulus_pa) noexcept {
-  return 4.0 / 3.0 * reduced_modulus_pa;
-}
+constexpr double contact_modulus_K(double reduced_modulus_pa) noexcept { return 4.0 / 3.0 * reduced_modulus_pa; }
 
 // The length, force and displacement units of the nondimensional formulation.
 struct AdhesiveUnits {

@@ -22,8 +22,7 @@ double cos_pull_off_bar(double lambda) noexcept;
 double cos_zero_load_radius_bar(double lambda) noexcept;
 // Contact radius A at load Pbar >= P_c; for Pbar < P_c the pull-off radius
 // (the root is clamped; NaN-free). Real-time safe.
-double cos_contact_radius_bar(double load_bar, double alpha, double pull_off_bar,
-                              double zero_load_radius_bar) noexcept;
+double cos_contact_radius_bar(double load_bar, double alpha, double pull_off_bar, double zero_load_radius_bar) noexcept;
 // Convenience: everything from lambda.
 double cos_contact_radius_bar(double load_bar, double lambda) noexcept;
 

@@ -5,11 +5,11 @@
 namespace telenano::physics {
 
 struct ElectrostaticParameters {
-  double radius = 0.0;                  // sphere radius R [m]
-  double voltage = 0.0;                 // applied bias U [V]
-  double contact_potential = 0.0;       // contact potential difference U_cpd [V]
-  double relative_permittivity = 1.0;   // eps_r of the medium [-] (air ~ 1)
-  double min_gap = 0.3e-9;              // gap [m] below which the force is held
+  double radius = 0.0;                 // sphere radius R [m]
+  double voltage = 0.0;                // applied bias U [V]
+  double contact_potential = 0.0;      // contact potential difference U_cpd [V]
+  double relative_permittivity = 1.0;  // eps_r of the medium [-] (air ~ 1)
+  double min_gap = 0.3e-9;             // gap [m] below which the force is held
 };
 
 // Sphere approximation of Hudlet et al. (1998, Eur. Phys. J. B 2, 5):

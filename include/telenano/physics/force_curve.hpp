@@ -21,16 +21,16 @@ struct ForceCurveSample {
 // Approach from `start` [m] down to `end` [m] (end < start) and retract back,
 // `points` samples per leg (>= 2), starting free. Setup-time helper
 // (allocates the result; throws InvalidParameter "start", "end", "points").
-std::vector<ForceCurveSample> approach_retract(const MaugisDugdaleContact& model, double start,
-                                               double end, std::size_t points);
+std::vector<ForceCurveSample> approach_retract(const MaugisDugdaleContact& model, double start, double end,
+                                               std::size_t points);
 
 // The quantities read off a measured curve.
 struct ForceCurveSummary {
-  double pull_off_force = 0.0;        // most negative force on retract [N]
-  double max_repulsive_force = 0.0;   // largest force [N]
-  double jump_in_separation = 0.0;    // separation of the first attached approach sample [m]
-  double jump_off_separation = 0.0;   // separation of the last attached retract sample [m]
-  double hysteresis_energy = 0.0;     // work lost over the cycle, the area between the legs [J]
+  double pull_off_force = 0.0;       // most negative force on retract [N]
+  double max_repulsive_force = 0.0;  // largest force [N]
+  double jump_in_separation = 0.0;   // separation of the first attached approach sample [m]
+  double jump_off_separation = 0.0;  // separation of the last attached retract sample [m]
+  double hysteresis_energy = 0.0;    // work lost over the cycle, the area between the legs [J]
 };
 // Summary of a curve from approach_retract(). Separations are those of the
 // samples, i.e. resolved to the sampling step.

@@ -19,7 +19,6 @@ double shear_strength_friction(double shear_strength, double contact_radius) noe
 // Lateral friction force vector direction: opposes the sliding velocity.
 // Writes fx, fy [N] of magnitude `magnitude` [N] opposite to (vx, vy) [m/s];
 // zero when the speed is below `stick_speed` [m/s] (no direction defined).
-void friction_vector(double magnitude, double vx, double vy, double stick_speed, double& fx,
-                     double& fy) noexcept;
+void friction_vector(double magnitude, double vx, double vy, double stick_speed, double& fx, double& fy) noexcept;
 
 }  // namespace telenano::physics

@@ -13,12 +13,12 @@
 namespace telenano::physics {
 
 struct Material {
-  std::string_view name;            // short identifier ("Si", "Si3N4", ...)
-  std::string_view description;     // what the values describe
-  double youngs_modulus;            // E [Pa]
-  double poisson;                   // nu [-]
-  double density;                   // rho [kg/m^3]
-  double hamaker;                   // Hamaker constant across vacuum/air, same material both sides [J]
+  std::string_view name;                 // short identifier ("Si", "Si3N4", ...)
+  std::string_view description;          // what the values describe
+  double youngs_modulus;                 // E [Pa]
+  double poisson;                        // nu [-]
+  double density;                        // rho [kg/m^3]
+  double hamaker;                        // Hamaker constant across vacuum/air, same material both sides [J]
   std::optional<double> yield_strength;  // Sy [Pa] (brittle materials: fracture strength)
 
   ElasticBody elastic() const noexcept { return {youngs_modulus, poisson}; }

@@ -39,16 +39,16 @@ namespace telenano::physics {
 // Mutable contact state of one tip-sample pair, owned by the caller (one per
 // loop). Plain data: copying it is a snapshot.
 struct MdContactState {
-  bool attached = false;            // on the attached (cohesive-zone) branch
-  std::uint32_t invalid_inputs = 0; // NaN separations seen (answered with zero force)
-  std::uint32_t clamped_inputs = 0; // indentations beyond the model's range (clamped)
+  bool attached = false;             // on the attached (cohesive-zone) branch
+  std::uint32_t invalid_inputs = 0;  // NaN separations seen (answered with zero force)
+  std::uint32_t clamped_inputs = 0;  // indentations beyond the model's range (clamped)
 };
 
 // One point of the displacement-controlled solution.
 struct MdDisplacementPoint {
-  double P = 0.0;           // load Pbar [-], > 0 repulsive
-  double A = 0.0;           // contact radius [-], 0 when not in contact
-  double C = 0.0;           // cohesive-zone outer radius [-], 0 when free
+  double P = 0.0;  // load Pbar [-], > 0 repulsive
+  double A = 0.0;  // contact radius [-], 0 when not in contact
+  double C = 0.0;  // cohesive-zone outer radius [-], 0 when free
   // Slope dPbar/dDeltabar of the attached branch at this point [-] (< 0 on
   // the non-contact part, where the cohesive zone grows; > 0 once the
   // repulsion wins; 0 when free). Large at the fold,
@@ -56,8 +56,8 @@ struct MdDisplacementPoint {
   // junction, where the contact parametrisation cannot resolve it. A solver's
   // Newton slope, not a result: to ~1e-7 relative on the fast path.
   double dP = 0.0;
-  bool attached = false;    // state after this call
-  bool jumped = false;      // this call changed the state (jump-in or jump-off)
+  bool attached = false;  // state after this call
+  bool jumped = false;    // this call changed the state (jump-in or jump-off)
 };
 
 // One point of the contact branch.
@@ -135,12 +135,12 @@ class MaugisDugdale {
 
   double lambda_;
   double h0_;
-  double c_star_;           // maximum of the non-contact Deltabar(C) curve, 8 lambda/(3 pi)
-  double theta_start_;      // theta at the start of the stable contact part (fold or junction)
-  double theta_low_;        // theta at max_indentation_bar()
-  double delta_start_;      // Deltabar at theta_start_
-  double delta_cap_;        // max_indentation_bar()
-  double u_step_;           // table spacing in u = q/(q + q0), q = sqrt(Deltabar - delta_start_)
+  double c_star_;       // maximum of the non-contact Deltabar(C) curve, 8 lambda/(3 pi)
+  double theta_start_;  // theta at the start of the stable contact part (fold or junction)
+  double theta_low_;    // theta at max_indentation_bar()
+  double delta_start_;  // Deltabar at theta_start_
+  double delta_cap_;    // max_indentation_bar()
+  double u_step_;       // table spacing in u = q/(q + q0), q = sqrt(Deltabar - delta_start_)
   double table_error_ = 0.0;
   std::vector<double> theta_;   // table: theta at node i
   std::vector<double> dtheta_;  // table: d theta / d u at node i
@@ -176,8 +176,8 @@ class MaugisDugdaleContact {
   explicit MaugisDugdaleContact(const MaugisDugdaleParameters& params);
 
   double lambda() const noexcept { return model_.lambda(); }
-  double reduced_modulus() const noexcept { return e_star_; }  // E* [Pa]
-  double sigma0() const noexcept { return sigma0_; }           // Dugdale stress [Pa]
+  double reduced_modulus() const noexcept { return e_star_; }                   // E* [Pa]
+  double sigma0() const noexcept { return sigma0_; }                            // Dugdale stress [Pa]
   double h0() const noexcept { return units_.displacement * model_.h0_bar(); }  // range [m]
   const AdhesiveUnits& units() const noexcept { return units_; }
   const MaugisDugdale& model() const noexcept { return model_; }

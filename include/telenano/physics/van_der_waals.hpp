@@ -6,10 +6,10 @@ namespace telenano::physics {
 
 // Setup parameters; validated by VanDerWaalsSpherePlane's constructor.
 struct VanDerWaalsParameters {
-  double hamaker = 0.0;         // Hamaker constant A_H [J] (~1e-19 for Si/Si in air)
-  double radius = 0.0;          // sphere radius R [m]
-  double cutoff = 0.165e-9;     // separation D0 [m] below which the force is held
-                                // constant (contact; Israelachvili's 0.165 nm)
+  double hamaker = 0.0;      // Hamaker constant A_H [J] (~1e-19 for Si/Si in air)
+  double radius = 0.0;       // sphere radius R [m]
+  double cutoff = 0.165e-9;  // separation D0 [m] below which the force is held
+                             // constant (contact; Israelachvili's 0.165 nm)
 };
 
 // F(D) = -(2 A_H R^3) / (3 D^2 (D + 2R)^2) [N] (attractive < 0), exact for a

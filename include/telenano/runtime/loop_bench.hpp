@@ -15,21 +15,21 @@
 namespace telenano::runtime {
 
 struct LoopBenchParams {
-  double rate_hz = 1000.0;                // [Hz]
-  double seconds = 5.0;                   // loop time [s]
-  double spin_margin = kAutoSpinMargin;   // [s]; ignored when sleep_only
-  int cpu = kLastCpu;                     // as SessionParams::cpu
-  bool realtime = true;                   // SCHED_FIFO and locked memory when allowed
-  bool sleep_only = false;                // wait by clock_nanosleep alone (no spin): the baseline
+  double rate_hz = 1000.0;               // [Hz]
+  double seconds = 5.0;                  // loop time [s]
+  double spin_margin = kAutoSpinMargin;  // [s]; ignored when sleep_only
+  int cpu = kLastCpu;                    // as SessionParams::cpu
+  bool realtime = true;                  // SCHED_FIFO and locked memory when allowed
+  bool sleep_only = false;               // wait by clock_nanosleep alone (no spin): the baseline
 };
 
 struct LoopBenchResult {
   std::array<DurationSummary, kLoopComponents> components{};  // by LoopComponent [ns]
   std::uint64_t ticks = 0;
   std::uint64_t missed = 0;
-  bool realtime = false;        // SCHED_FIFO granted
-  int cpu = -1;                 // the CPU the thread was pinned to, -1: none
-  double spin_margin = 0.0;     // in use [s]
+  bool realtime = false;     // SCHED_FIFO granted
+  int cpu = -1;              // the CPU the thread was pinned to, -1: none
+  double spin_margin = 0.0;  // in use [s]
 
   const DurationSummary& operator[](LoopComponent c) const noexcept { return components[static_cast<std::size_t>(c)]; }
 };

@@ -20,21 +20,21 @@ namespace telenano::runtime {
 using Triple = std::array<double, 3>;  // x, y, z; unit given by the field
 
 struct LoopSample {
-  double t = 0.0;                  // loop time since the session start [s]
-  std::uint64_t tick = 0;          // haptic tick index
-  Triple p_DM{};                   // master stylus position in D [m]
-  Triple v_DM{};                   // master stylus velocity in D [m/s]
-  Triple p_ST_cmd{};               // commanded stage setpoint in S [m]
-  Triple p_ST{};                   // sensed tip position in S [m]
-  Triple f_T_S{};                  // tip force in S [N]
-  Triple f_DM{};                   // force commanded to the device, in D [N]
-  double deflection = 0.0;         // cantilever normal deflection [m]
-  double passivity_energy = 0.0;   // observed energy at the master port [J]
-  std::uint32_t buttons = 0;       // master::kButton* bits
-  std::uint32_t flags = 0;         // control::flags::k* bits
-  std::uint8_t contact = 0;        // 1 when the tip is in contact (attached), else 0
-  std::uint8_t device_status = 0;  // master::DeviceStatus
-  std::uint8_t control_status = 0; // control::ControlStatus
+  double t = 0.0;                   // loop time since the session start [s]
+  std::uint64_t tick = 0;           // haptic tick index
+  Triple p_DM{};                    // master stylus position in D [m]
+  Triple v_DM{};                    // master stylus velocity in D [m/s]
+  Triple p_ST_cmd{};                // commanded stage setpoint in S [m]
+  Triple p_ST{};                    // sensed tip position in S [m]
+  Triple f_T_S{};                   // tip force in S [N]
+  Triple f_DM{};                    // force commanded to the device, in D [N]
+  double deflection = 0.0;          // cantilever normal deflection [m]
+  double passivity_energy = 0.0;    // observed energy at the master port [J]
+  std::uint32_t buttons = 0;        // master::kButton* bits
+  std::uint32_t flags = 0;          // control::flags::k* bits
+  std::uint8_t contact = 0;         // 1 when the tip is in contact (attached), else 0
+  std::uint8_t device_status = 0;   // master::DeviceStatus
+  std::uint8_t control_status = 0;  // control::ControlStatus
   std::uint8_t reserved[5] = {0, 0, 0, 0, 0};
 };
 static_assert(std::is_trivially_copyable_v<LoopSample>);
@@ -54,12 +54,12 @@ enum class EventCode : std::uint32_t {
 };
 
 struct EventRecord {
-  double t = 0.0;                  // loop time [s]
-  std::uint64_t tick = 0;          // haptic tick index
-  std::uint32_t code = 0;          // EventCode
+  double t = 0.0;          // loop time [s]
+  std::uint64_t tick = 0;  // haptic tick index
+  std::uint32_t code = 0;  // EventCode
   std::uint32_t reserved = 0;
-  double value = 0.0;              // meaning given by the code
-  char text[40] = {};              // NUL-terminated note
+  double value = 0.0;  // meaning given by the code
+  char text[40] = {};  // NUL-terminated note
 };
 static_assert(std::is_trivially_copyable_v<EventRecord>);
 static_assert(sizeof(EventRecord) == 72, "the session file format fixes the record size");

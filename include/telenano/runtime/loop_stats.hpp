@@ -29,7 +29,7 @@ struct DurationSummary {
 
 class DurationHistogram {
  public:
-  static constexpr int kSubBits = 5;                      // 32 sub-bins per octave
+  static constexpr int kSubBits = 5;                                            // 32 sub-bins per octave
   static constexpr std::size_t kBins = (40 - kSubBits + 3) * (1u << kSubBits);  // up to 2^40 ns
 
   // Real-time (one writer thread): adds one duration [ns] (< 0 counts as 0).

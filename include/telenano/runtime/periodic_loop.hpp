@@ -21,8 +21,8 @@ namespace telenano::runtime {
 
 // Runs while running() is true before a wait; tick() returns false to end the loop.
 template <class Running, class Tick>
-void run_periodic(std::chrono::nanoseconds period, std::chrono::nanoseconds margin, LoopStats& stats,
-                  Running&& running, Tick&& tick) noexcept {
+void run_periodic(std::chrono::nanoseconds period, std::chrono::nanoseconds margin, LoopStats& stats, Running&& running,
+                  Tick&& tick) noexcept {
   const auto ns_between = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count();
   };

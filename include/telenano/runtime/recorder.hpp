@@ -74,17 +74,17 @@ class Recorder {
   int fd_ = -1;
   SpscRing<LoopSample> samples_;
   SpscRing<EventRecord> events_;
-  std::vector<LoopSample> sample_buffer_;   // writer thread
-  std::vector<EventRecord> event_buffer_;   // writer thread
-  std::vector<unsigned char> staging_;      // writer thread: block header + payload
+  std::vector<LoopSample> sample_buffer_;  // writer thread
+  std::vector<EventRecord> event_buffer_;  // writer thread
+  std::vector<unsigned char> staging_;     // writer thread: block header + payload
   std::atomic<std::uint64_t> dropped_samples_{0};
   std::atomic<std::uint64_t> dropped_events_{0};
-  std::uint64_t dropped_reported_ = 0;      // writer thread
+  std::uint64_t dropped_reported_ = 0;  // writer thread
   std::atomic<std::uint64_t> samples_written_{0};
   std::atomic<std::uint64_t> events_written_{0};
-  std::string error_;                       // first write error (writer thread, read after join)
+  std::string error_;  // first write error (writer thread, read after join)
   std::thread thread_;
-  std::mutex mutex_;                        // only for the stop wake-up; never taken by push()
+  std::mutex mutex_;  // only for the stop wake-up; never taken by push()
   std::condition_variable wake_;
   bool stop_requested_ = false;
   bool stopped_ = false;

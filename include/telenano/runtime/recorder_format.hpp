@@ -20,25 +20,25 @@ inline constexpr char kMagic[8] = {'T', 'N', 'S', 'E', 'S', 'S', '\0', '\1'};
 inline constexpr std::uint32_t kVersion = 1;
 inline constexpr std::uint32_t kEndianTag = 0x01020304u;
 inline constexpr std::size_t kHeaderSize = 256;
-inline constexpr std::size_t kDescriptionSize = 204;  // bytes 48..251, NUL padded
+inline constexpr std::size_t kDescriptionSize = 204;                  // bytes 48..251, NUL padded
 inline constexpr std::size_t kDescriptionMax = kDescriptionSize - 1;  // longest description [bytes], the NUL after it
-inline constexpr std::uint32_t kBlockMagic = 0x4B4C4254u;  // "TBLK" in file order
+inline constexpr std::uint32_t kBlockMagic = 0x4B4C4254u;             // "TBLK" in file order
 inline constexpr std::size_t kBlockHeaderSize = 32;
 
 enum class BlockKind : std::uint32_t { kSamples = 1, kEvents = 2 };
 
 // Header field offsets (bytes from the start of the file).
 namespace header {
-inline constexpr std::size_t kMagicAt = 0;          // char[8]
-inline constexpr std::size_t kVersionAt = 8;        // u32
-inline constexpr std::size_t kEndianAt = 12;        // u32 kEndianTag
-inline constexpr std::size_t kHeaderSizeAt = 16;    // u32 256
-inline constexpr std::size_t kSampleSizeAt = 20;    // u32 sizeof(LoopSample)
-inline constexpr std::size_t kEventSizeAt = 24;     // u32 sizeof(EventRecord)
-inline constexpr std::size_t kSampleRateAt = 32;    // f64 nominal sample rate [Hz]
-inline constexpr std::size_t kCreatedAt = 40;       // i64 creation time, ns since the Unix epoch
-inline constexpr std::size_t kDescriptionAt = 48;   // char[204]
-inline constexpr std::size_t kCrcAt = 252;          // u32 CRC-32 of bytes 0..251
+inline constexpr std::size_t kMagicAt = 0;         // char[8]
+inline constexpr std::size_t kVersionAt = 8;       // u32
+inline constexpr std::size_t kEndianAt = 12;       // u32 kEndianTag
+inline constexpr std::size_t kHeaderSizeAt = 16;   // u32 256
+inline constexpr std::size_t kSampleSizeAt = 20;   // u32 sizeof(LoopSample)
+inline constexpr std::size_t kEventSizeAt = 24;    // u32 sizeof(EventRecord)
+inline constexpr std::size_t kSampleRateAt = 32;   // f64 nominal sample rate [Hz]
+inline constexpr std::size_t kCreatedAt = 40;      // i64 creation time, ns since the Unix epoch
+inline constexpr std::size_t kDescriptionAt = 48;  // char[204]
+inline constexpr std::size_t kCrcAt = 252;         // u32 CRC-32 of bytes 0..251
 }  // namespace header
 
 // Block header field offsets (from the block's first byte).

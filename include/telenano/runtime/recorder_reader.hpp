@@ -17,16 +17,16 @@
 namespace telenano::runtime {
 
 struct Recording {
-  std::uint32_t version = 0;               // file format version
-  double sample_rate = 0.0;                // nominal haptic rate [Hz]
-  std::int64_t created_unix_ns = 0;        // creation time [ns since the Unix epoch]
-  std::string description;                 // header text
-  std::vector<LoopSample> samples;         // in tick order
-  std::vector<EventRecord> events;         // in order of recording
-  std::size_t blocks = 0;                  // blocks accepted
-  std::uint64_t file_bytes = 0;            // size of the file
-  std::uint64_t tail_bytes_dropped = 0;    // bytes after the last good block (0 for a cleanly closed file)
-  std::string tail_reason;                 // why the tail was dropped (empty when nothing was)
+  std::uint32_t version = 0;             // file format version
+  double sample_rate = 0.0;              // nominal haptic rate [Hz]
+  std::int64_t created_unix_ns = 0;      // creation time [ns since the Unix epoch]
+  std::string description;               // header text
+  std::vector<LoopSample> samples;       // in tick order
+  std::vector<EventRecord> events;       // in order of recording
+  std::size_t blocks = 0;                // blocks accepted
+  std::uint64_t file_bytes = 0;          // size of the file
+  std::uint64_t tail_bytes_dropped = 0;  // bytes after the last good block (0 for a cleanly closed file)
+  std::string tail_reason;               // why the tail was dropped (empty when nothing was)
 };
 
 // Throws FileError when the file cannot be read, FormatError naming the file

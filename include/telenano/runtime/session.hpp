@@ -48,19 +48,19 @@ namespace telenano::runtime {
 inline constexpr double kAutoSpinMargin = -1.0;
 
 struct SessionParams {
-  double rate_hz = 1000.0;             // haptic rate [Hz], in [100, 20000] (the paper: 1 kHz)
-  bool realtime = true;                // ask for SCHED_FIFO (granted to root or CAP_SYS_NICE)
-  int priority = 80;                   // SCHED_FIFO priority, 1..99
-  bool lock_memory = false;            // mlockall before starting (not under sanitizers)
+  double rate_hz = 1000.0;   // haptic rate [Hz], in [100, 20000] (the paper: 1 kHz)
+  bool realtime = true;      // ask for SCHED_FIFO (granted to root or CAP_SYS_NICE)
+  int priority = 80;         // SCHED_FIFO priority, 1..99
+  bool lock_memory = false;  // mlockall before starting (not under sanitizers)
   // Spin this long before each deadline [s], in [0, 1/rate], or kAutoSpinMargin:
   // min(200 us, half the period), measured to cover this machine's wake-up latency.
   double spin_margin = kAutoSpinMargin;
   // With `realtime`: the CPU the haptic thread is pinned to, kLastCpu (the
   // highest one the process may use) or kNoPinning.
   int cpu = kLastCpu;
-  double duration = 0.0;               // stop after this much loop time [s]; 0: until stop()
-  bool stop_when_device_finishes = false;  // a scripted or replayed device at its end stops the loop
-  std::size_t command_capacity = 256;  // commands queued between ticks
+  double duration = 0.0;                        // stop after this much loop time [s]; 0: until stop()
+  bool stop_when_device_finishes = false;       // a scripted or replayed device at its end stops the loop
+  std::size_t command_capacity = 256;           // commands queued between ticks
   std::size_t deformation_capacity = 1u << 14;  // deformation events kept for the viewer (1.6 s at 10 kHz)
 };
 
@@ -72,15 +72,15 @@ double spin_margin_for(const SessionParams& p) noexcept;
 
 // What the viewer and the panels see of one tick (plain data).
 struct SessionSnapshot {
-  double t = 0.0;                      // loop time [s]
+  double t = 0.0;  // loop time [s]
   std::uint64_t tick = 0;
   master::DeviceState device;
   master::DeviceStatus device_status = master::DeviceStatus::kNotOpen;
-  control::SlaveSensed sensed;         // the slave's state after this tick's step
+  control::SlaveSensed sensed;  // the slave's state after this tick's step
   control::ControlOutput out;
   control::ControlStatus control_status = control::ControlStatus::kHolding;
   slave::SlaveStatus slave_status;
-  bool indenting = false;              // `indentation` holds the tip's dent
+  bool indenting = false;  // `indentation` holds the tip's dent
   slave::TipIndentation indentation;
   bool paused = false;
 };

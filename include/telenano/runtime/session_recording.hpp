@@ -21,8 +21,7 @@ namespace telenano::runtime {
 // longest one the format holds (recfmt::kDescriptionMax). Throws what
 // Recorder throws (FileError for the file), Error when the session already
 // has a recorder.
-std::unique_ptr<Recorder> start_recording(Session& session, const std::filesystem::path& path,
-                                          std::string description);
+std::unique_ptr<Recorder> start_recording(Session& session, const std::filesystem::path& path, std::string description);
 // Detaches `recorder` from `session` and stops it (everything queued is
 // written). Throws FileError when a write failed during the session.
 void stop_recording(Session& session, Recorder& recorder);

@@ -40,44 +40,44 @@ enum class StartPoint {
 // A built-in master motion (paper Sec. 5), in the device frame D.
 struct ProfileParams {
   std::string name = "approach-retract";  // approach-retract | lateral-sweep | raster | hold
-  double depth = 30e-3;          // approach-retract: master travel down [m] (x alpha_p at the tip)
-  double approach_time = 2.0;    // [s]
-  double hold_time = 0.5;        // [s]
-  double retract_time = 2.0;     // [s]
-  double width = 40e-3;          // lateral-sweep and raster: line length [m]
-  double period = 2.0;           // lateral-sweep: triangle period [s]
-  int cycles = 2;                // lateral-sweep [-]
-  double height = 40e-3;         // raster: extent across the lines [m]
-  int lines = 5;                 // raster [-]
-  double line_time = 1.0;        // raster [s]
+  double depth = 30e-3;                   // approach-retract: master travel down [m] (x alpha_p at the tip)
+  double approach_time = 2.0;             // [s]
+  double hold_time = 0.5;                 // [s]
+  double retract_time = 2.0;              // [s]
+  double width = 40e-3;                   // lateral-sweep and raster: line length [m]
+  double period = 2.0;                    // lateral-sweep: triangle period [s]
+  int cycles = 2;                         // lateral-sweep [-]
+  double height = 40e-3;                  // raster: extent across the lines [m]
+  int lines = 5;                          // raster [-]
+  double line_time = 1.0;                 // raster [s]
 };
 
 struct StackConfig {
   std::string surface = "synthetic:tips";  // surface::load_surface spec
   int channel = -1;                        // channel id; -1: the first channel in metres
   StartPoint start = StartPoint::kHighest;
-  double start_clearance = 20e-9;          // tip above the surface at the start [m], > 0
-  Vec3 start_xyz = Vec3::Zero();           // kGiven: the undeflected tip's start in S [m]
+  double start_clearance = 20e-9;  // tip above the surface at the start [m], > 0
+  Vec3 start_xyz = Vec3::Zero();   // kGiven: the undeflected tip's start in S [m]
 
-  std::string device = "scripted";         // virtual | scripted | hand | replay
-  std::string device_spec = "touch";       // master::find_device_spec key (scripted, hand, replay)
-  ProfileParams profile;                   // scripted and hand, unless trajectory_csv is given
-  std::string trajectory_csv;              // scripted and hand: a CSV of waypoints instead
+  std::string device = "scripted";          // virtual | scripted | hand | replay
+  std::string device_spec = "touch";        // master::find_device_spec key (scripted, hand, replay)
+  ProfileParams profile;                    // scripted and hand, unless trajectory_csv is given
+  std::string trajectory_csv;               // scripted and hand: a CSV of waypoints instead
   std::vector<master::Waypoint> waypoints;  // scripted and hand: these waypoints instead (if not empty)
-  std::string replay_session;              // replay: a recorded session file
-  master::HandParams hand;                 // hand: the operator's grip
+  std::string replay_session;               // replay: a recorded session file
+  master::HandParams hand;                  // hand: the operator's grip
 
   control::Architecture architecture = control::Architecture::kPositionForce;
-  double position_scale = 1e-6;            // alpha_p [-] (paper: 1e-5 .. 1e-7)
-  double force_scale = 5e6;                // alpha_f [-]: 80 nN -> 0.4 N at the hand
-  bool passivity = true;                   // Hannaford-Ryu controller on
-  double local_damping = 0.0;              // [N s/m]
+  double position_scale = 1e-6;  // alpha_p [-] (paper: 1e-5 .. 1e-7)
+  double force_scale = 5e6;      // alpha_f [-]: 80 nN -> 0.4 N at the hand
+  bool passivity = true;         // Hannaford-Ryu controller on
+  double local_damping = 0.0;    // [N s/m]
   bool require_deadman = true;
 
-  slave::SimulatedAfmParameters afm;       // the paper's instrument by default
-  double max_substep = 10e-6;              // longest slave substep [s]: afm.substeps is raised to keep it
-  bool plastic_marks = false;              // the slave feels permanent dents (deformation module)
-  deformation::DeformerParams deformer;    // used for plastic marks (and by the viewer)
+  slave::SimulatedAfmParameters afm;     // the paper's instrument by default
+  double max_substep = 10e-6;            // longest slave substep [s]: afm.substeps is raised to keep it
+  bool plastic_marks = false;            // the slave feels permanent dents (deformation module)
+  deformation::DeformerParams deformer;  // used for plastic marks (and by the viewer)
 
   SessionParams session;
 };

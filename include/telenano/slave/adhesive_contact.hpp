@@ -25,33 +25,33 @@ struct AdhesiveContactParameters {
   // Long-range van der Waals tail in the free state (MD's Dugdale zone
   // already carries the adhesion once attached; off by default).
   bool van_der_waals = false;
-  double hamaker = 1.865e-19;       // A_H Si/Si in air [J] (Israelachvili)
+  double hamaker = 1.865e-19;  // A_H Si/Si in air [J] (Israelachvili)
   // Water meniscus (off by default: the paper's force model is MD only).
   bool capillary = false;
-  double relative_humidity = 0.4;   // p/p_sat [-]
-  double contact_angle = 0.0;       // water on both surfaces [rad]
+  double relative_humidity = 0.4;     // p/p_sat [-]
+  double contact_angle = 0.0;         // water on both surfaces [rad]
   double friction_coefficient = 0.3;  // mu [-], >= 0 (Si/Si in air, order 0.1-0.6)
-  double stick_speed = 1e-9;        // below this slip speed friction scales down linearly [m/s], > 0
+  double stick_speed = 1e-9;          // below this slip speed friction scales down linearly [m/s], > 0
 };
 
 // What the contact's state machine leaves for the rest of the slave.
 struct ContactOutput {
-  physics::MdContactState md;       // attached (contact) flag and MD's input counters
-  bool meniscus = false;            // a water meniscus bridges the two
-  double gap = 0.0;                 // equilibrium separation g [m] (< 0 indented)
-  double normal_force = 0.0;        // f_n [N], > 0 repulsive
-  double contact_radius = 0.0;      // MD contact radius a [m]
-  bool jumped_in = false;           // this substep attached the contact
-  bool jumped_off = false;          // this substep detached it
+  physics::MdContactState md;   // attached (contact) flag and MD's input counters
+  bool meniscus = false;        // a water meniscus bridges the two
+  double gap = 0.0;             // equilibrium separation g [m] (< 0 indented)
+  double normal_force = 0.0;    // f_n [N], > 0 repulsive
+  double contact_radius = 0.0;  // MD contact radius a [m]
+  bool jumped_in = false;       // this substep attached the contact
+  bool jumped_off = false;      // this substep detached it
 };
 
 // The last equilibrium's force, slope and curvature: where the next walk starts.
 struct ContactWarmStart {
-  double slope = 1.0;               // dr/dg at the last equilibrium [-] (first step when the force's slope is unknown)
-  bool have_force = false;          // gap, normal_force, force_slope, contact_radius hold an equilibrium
-  double force_slope = 0.0;         // df_n/dg there [N/m] (< 0: repulsion grows as the gap closes)
-  bool force_slope_known = false;   // force_slope is exact (MD alone; van der Waals or a meniscus: not kept)
-  double force_curvature = 0.0;     // d2f_n/dg2 from the last two equilibria on this branch [N/m^2]
+  double slope = 1.0;              // dr/dg at the last equilibrium [-] (first step when the force's slope is unknown)
+  bool have_force = false;         // gap, normal_force, force_slope, contact_radius hold an equilibrium
+  double force_slope = 0.0;        // df_n/dg there [N/m] (< 0: repulsion grows as the gap closes)
+  bool force_slope_known = false;  // force_slope is exact (MD alone; van der Waals or a meniscus: not kept)
+  double force_curvature = 0.0;    // d2f_n/dg2 from the last two equilibria on this branch [N/m^2]
   bool force_curvature_known = false;
 };
 

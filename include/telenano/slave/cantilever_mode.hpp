@@ -54,7 +54,7 @@ namespace telenano::slave {
 inline constexpr double kMinStepsPerPeriod = 20.0;
 
 struct CantileverModeParameters {
-  bool enabled = false;       // false: the quasi-static cantilever (eq. 2 compliance)
+  bool enabled = false;  // false: the quasi-static cantilever (eq. 2 compliance)
   // First flexural resonance f0 [Hz], finite and > 0. Empty: the beam's own,
   // physics::Cantilever::resonance_frequency() (needs cantilever.youngs_modulus
   // and density; 171.8 kHz for the paper's beam). The mode's mass follows kz:
@@ -69,13 +69,13 @@ struct CantileverModeParameters {
 };
 
 struct CantileverModeState {
-  double deflection = 0.0;   // xi = n_b . u [m] (> 0 towards the sample, like d_theta)
-  double velocity = 0.0;     // xi' [m/s]
+  double deflection = 0.0;  // xi = n_b . u [m] (> 0 towards the sample, like d_theta)
+  double velocity = 0.0;    // xi' [m/s]
   // Discretisation of the substep in use (recomputed when it changes).
-  double cached_h = -1.0;    // [s]
+  double cached_h = -1.0;       // [s]
   std::array<double, 4> phi{};  // transition over h: (yy [-], yv [s], vy [1/s], vv [-])
-  double gamma = 0.0;        // deflection per modal force held over h [m/N]
-  double gamma_v = 0.0;      // rate per modal force held over h [m/(N s)]
+  double gamma = 0.0;           // deflection per modal force held over h [m/N]
+  double gamma_v = 0.0;         // rate per modal force held over h [m/(N s)]
 };
 
 class CantileverMode {
@@ -85,12 +85,12 @@ class CantileverMode {
   CantileverMode(const CantileverModeParameters& params, const physics::Cantilever& cantilever);
 
   const CantileverModeParameters& parameters() const noexcept { return p_; }
-  double resonance() const noexcept { return f0_; }         // f0 in use [Hz]
-  double period() const noexcept { return 1.0 / f0_; }      // T0 [s]
-  double quality_factor() const noexcept { return p_.q; }   // Q [-]
-  double stiffness() const noexcept { return k_; }          // kz [N/m]
-  double mass() const noexcept { return m_; }               // m [kg]
-  double damping() const noexcept { return b_; }            // b [N s/m]
+  double resonance() const noexcept { return f0_; }        // f0 in use [Hz]
+  double period() const noexcept { return 1.0 / f0_; }     // T0 [s]
+  double quality_factor() const noexcept { return p_.q; }  // Q [-]
+  double stiffness() const noexcept { return k_; }         // kz [N/m]
+  double mass() const noexcept { return m_; }              // m [kg]
+  double damping() const noexcept { return b_; }           // b [N s/m]
   // Free decay time 2Q / (2 pi f0) of the amplitude (1/e) [s].
   double decay_time() const noexcept { return 2.0 * m_ / b_; }
 

@@ -48,11 +48,11 @@ enum class ForceEstimation : std::uint8_t {
 
 // One reading of the sensor.
 struct BridgeReading {
-  double voltage = 0.0;            // normal bridge output after the ADC [V]
-  double lateral_voltage = 0.0;    // lateral bridge output after the ADC [V]
-  double deflection = 0.0;         // measured d_theta [m]
-  double lateral_deflection = 0.0; // measured d_y [m]
-  bool saturated = false;          // a channel hit the ADC's full scale
+  double voltage = 0.0;             // normal bridge output after the ADC [V]
+  double lateral_voltage = 0.0;     // lateral bridge output after the ADC [V]
+  double deflection = 0.0;          // measured d_theta [m]
+  double lateral_deflection = 0.0;  // measured d_y [m]
+  bool saturated = false;           // a channel hit the ADC's full scale
 };
 
 class ForceSensor {

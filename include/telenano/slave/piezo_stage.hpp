@@ -43,9 +43,9 @@ namespace telenano::slave {
 // stroke (alpha/(beta+gamma) = 10 % of the stroke, the order reported for
 // open-loop stacks); identify the stage at hand to replace them.
 struct BoucWenParameters {
-  double alpha = 0.2;   // hysteresis gain [-], >= 0 (0 switches hysteresis off)
-  double beta = 5e4;    // shape parameter [1/m], >= 0
-  double gamma = 5e4;   // shape parameter [1/m], |gamma| <= beta (bounded loop)
+  double alpha = 0.2;  // hysteresis gain [-], >= 0 (0 switches hysteresis off)
+  double beta = 5e4;   // shape parameter [1/m], >= 0
+  double gamma = 5e4;  // shape parameter [1/m], |gamma| <= beta (bounded loop)
 };
 
 // Hysteresis state h [m] after the free stroke changes by dw [m] (exact for n = 1).
@@ -60,25 +60,25 @@ double bouc_wen_update(const BoucWenParameters& p, double h, double dw) noexcept
 // stays bounded (the state is fixed-size) and tends to gamma x0 decades.
 inline constexpr std::size_t kMaxCreepDecades = 10;
 struct CreepParameters {
-  double gamma = 0.015;       // creep per time decade [-], >= 0 (0 switches creep off)
-  double t0 = 0.1;            // reference time t0 [s], > 0
-  std::size_t decades = 6;    // elements (time decades covered) [-], 1 .. kMaxCreepDecades
+  double gamma = 0.015;     // creep per time decade [-], >= 0 (0 switches creep off)
+  double t0 = 0.1;          // reference time t0 [s], > 0
+  std::size_t decades = 6;  // elements (time decades covered) [-], 1 .. kMaxCreepDecades
 };
 
 // One axis of the fine stage.
 struct PiezoAxisParameters {
-  double travel_min = -10e-6;    // lower end of the stroke, fine position p [m]
-  double travel_max = 10e-6;     // upper end of the stroke [m], > travel_min
-  double stiffness = 1e6;        // flexure stiffness k [N/m], > 0
-  double resonance = 1.5e3;      // loaded resonance f_n [Hz], > 0
-  double damping_ratio = 0.1;    // zeta [-], in (0, 1): piezo flexures are lightly damped
-  double max_speed = 1e-3;       // setpoint rate limit [m/s], > 0
-  double sensor_noise = 0.05e-9; // capacitive sensor noise, RMS [m], >= 0
+  double travel_min = -10e-6;        // lower end of the stroke, fine position p [m]
+  double travel_max = 10e-6;         // upper end of the stroke [m], > travel_min
+  double stiffness = 1e6;            // flexure stiffness k [N/m], > 0
+  double resonance = 1.5e3;          // loaded resonance f_n [Hz], > 0
+  double damping_ratio = 0.1;        // zeta [-], in (0, 1): piezo flexures are lightly damped
+  double max_speed = 1e-3;           // setpoint rate limit [m/s], > 0
+  double sensor_noise = 0.05e-9;     // capacitive sensor noise, RMS [m], >= 0
   double sensor_resolution = 1e-12;  // sensor quantisation step [m], >= 0 (0: none)
-  double drift_rate = 0.0;       // thermal drift of the sample relative to the probe [m/s]
-                                 // (1 nm/min = 1.667e-11 m/s)
-  BoucWenParameters hysteresis;  // piezo hysteresis (alpha = 0: none)
-  CreepParameters creep;         // piezo creep (gamma = 0: none)
+  double drift_rate = 0.0;           // thermal drift of the sample relative to the probe [m/s]
+                                     // (1 nm/min = 1.667e-11 m/s)
+  BoucWenParameters hysteresis;      // piezo hysteresis (alpha = 0: none)
+  CreepParameters creep;             // piezo creep (gamma = 0: none)
 };
 
 enum class StageConfiguration : std::uint8_t {
@@ -90,7 +90,7 @@ enum class StageConfiguration : std::uint8_t {
 // the fine stage over a region of the sample. It moves at `speed` towards its
 // target and is not part of the teleoperation loop.
 struct CoarseStageParameters {
-  Vec3 travel_min{0.0, 0.0, -1e-3};   // lower corner of its range in S [m]
+  Vec3 travel_min{0.0, 0.0, -1e-3};     // lower corner of its range in S [m]
   Vec3 travel_max{25e-3, 25e-3, 1e-3};  // upper corner [m], > travel_min on each axis
   double speed = 1e-4;                  // positioning speed [m/s], > 0
   Vec3 position{5e-6, 5e-6, 1e-6};      // start position in S [m]: the fine stage's origin
@@ -99,19 +99,19 @@ struct CoarseStageParameters {
 struct PiezoStageParameters {
   std::array<PiezoAxisParameters, 3> axes{};  // x, y, z of S
   StageConfiguration configuration = StageConfiguration::kProbeMoving;
-  double velocity_filter = 20e3;              // cut-off of the sensed-velocity low-pass [Hz], > 0
+  double velocity_filter = 20e3;  // cut-off of the sensed-velocity low-pass [Hz], > 0
   CoarseStageParameters coarse;
 };
 
 // State of one axis (stage coordinate q of the file comment).
 struct PiezoAxisState {
-  double q = 0.0;           // flexure position [m]
-  double qdot = 0.0;        // its rate [m/s]
-  double w = 0.0;           // free stroke after the clamp [m]
-  double h = 0.0;           // Bouc-Wen hysteresis [m]
+  double q = 0.0;                                // flexure position [m]
+  double qdot = 0.0;                             // its rate [m/s]
+  double w = 0.0;                                // free stroke after the clamp [m]
+  double h = 0.0;                                // Bouc-Wen hysteresis [m]
   std::array<double, kMaxCreepDecades> creep{};  // creep elements [m]
-  double sensed = 0.0;      // last sensor reading of p [m]
-  double sensed_velocity = 0.0;  // low-passed rate of the reading [m/s]
+  double sensed = 0.0;                           // last sensor reading of p [m]
+  double sensed_velocity = 0.0;                  // low-passed rate of the reading [m/s]
 };
 
 // Mutable state of the whole stage (preallocated, plain data).
@@ -124,10 +124,10 @@ struct PiezoStageState {
   bool primed = false;                // sensors have a previous reading
   // Discretisation cache for the substep in use (recomputed when it changes).
   double cached_h = -1.0;
-  std::array<std::array<double, 4>, 3> phi{};     // flexure transition (yy, yv, vy, vv) per axis
+  std::array<std::array<double, 4>, 3> phi{};                        // flexure transition (yy, yv, vy, vv) per axis
   std::array<std::array<double, kMaxCreepDecades>, 3> creep_gain{};  // 1 - exp(-h/tau_i) per axis
-  double velocity_alpha = 1.0;        // low-pass gain of the sensed velocity
-  std::uint64_t travel_clamps = 0;    // substeps in which a free stroke hit the travel end
+  double velocity_alpha = 1.0;                                       // low-pass gain of the sensed velocity
+  std::uint64_t travel_clamps = 0;  // substeps in which a free stroke hit the travel end
 };
 
 class PiezoStage {
@@ -166,9 +166,7 @@ class PiezoStage {
   Vec3 base_position(const PiezoStageState& s) const noexcept { return s.coarse + fine_position(s) + s.drift; }
 
   // Static free stroke that actuation u gives on an axis: u / k [m]. Real-time safe.
-  double stroke_of(int axis, double u) const noexcept {
-    return u / p_.axes[static_cast<std::size_t>(axis)].stiffness;
-  }
+  double stroke_of(int axis, double u) const noexcept { return u / p_.axes[static_cast<std::size_t>(axis)].stiffness; }
 
  private:
   void discretise(PiezoStageState& s, double h) const noexcept;

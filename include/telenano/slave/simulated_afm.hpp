@@ -62,29 +62,28 @@ PiezoStageParameters default_stage() noexcept;
 // its resonance with damping ratio `zeta`: Kp = m w_c^2 - k, Kv = 2 zeta m w_c - b
 // (each >= 0) and Kff = k (the flexure feedforward of pd_controller.hpp).
 // Throws InvalidParameter ("bandwidth_ratio", "zeta") for values <= 0.
-control::PdGains stage_servo_gains(const PiezoStageParameters& stage, double bandwidth_ratio = 2.0,
-                                   double zeta = 0.7);
+control::PdGains stage_servo_gains(const PiezoStageParameters& stage, double bandwidth_ratio = 2.0, double zeta = 0.7);
 
 struct SimulatedAfmParameters {
   physics::CantileverParameters cantilever = paper_cantilever();
-  CantileverModeParameters cantilever_mode;       // off: the quasi-static cantilever
-  TipInteractionParameters interaction;           // the paper's silicon MD pair
+  CantileverModeParameters cantilever_mode;  // off: the quasi-static cantilever
+  TipInteractionParameters interaction;      // the paper's silicon MD pair
   PiezoStageParameters stage = default_stage();
-  BridgeParameters sensor;                        // 34.4 nm/V bridge, 16-bit ADC
+  BridgeParameters sensor;  // 34.4 nm/V bridge, 16-bit ADC
   StageDrive drive = StageDrive::kLocalPd;
   control::PdGains gains = stage_servo_gains(default_stage());  // used by kLocalPd and in a fault
   ForceEstimation estimation = ForceEstimation::kSurfaceNormal;
   bool decoupled_motion = false;  // y-z only: x held where it was at reset (pairs with kDecoupled)
   ProtectionParameters protection;
-  int substeps = 10;              // per step() [-], 1 .. 1000
-  std::uint64_t seed = 1;         // noise seed
+  int substeps = 10;       // per step() [-], 1 .. 1000
+  std::uint64_t seed = 1;  // noise seed
 };
 
 // Ground truth of the simulation, for tests, the viewer and the deformation
 // model (a real instrument has no such thing).
 struct SimulatedAfmTruth {
-  Vec3 p_base_S = Vec3::Zero();   // undeflected tip apex: coarse + fine + drift [m]
-  const TipInteractionOutput* tip = nullptr;  // contact state, gap, force, tip apex
+  Vec3 p_base_S = Vec3::Zero();                          // undeflected tip apex: coarse + fine + drift [m]
+  const TipInteractionOutput* tip = nullptr;             // contact state, gap, force, tip apex
   const TipInteractionCounters* tip_counters = nullptr;  // jumps, force evaluations, searches
   const PiezoStageState* stage = nullptr;
   const CantileverModeState* mode = nullptr;  // the flexural mode; null for the quasi-static cantilever
@@ -154,14 +153,14 @@ class SimulatedAfm final : public Slave {
   PiezoStageState stage_state_;
   TipInteractionState tip_;
   CantileverModeState mode_state_;
-  TipCoupling coupling_;           // the mode's view of the tip for the substep in use
-  double coupling_h_ = -1.0;       // substep [s] coupling_.compliance was built for
+  TipCoupling coupling_;      // the mode's view of the tip for the substep in use
+  double coupling_h_ = -1.0;  // substep [s] coupling_.compliance was built for
   Rng rng_;
   control::StageCommand cmd_;
-  Vec3 setpoint_ = Vec3::Zero();   // rate-limited fine setpoint [m]
-  double x_hold_ = 0.0;            // decoupled mode: the held fine x [m]
-  double fault_z_ = 0.0;           // fine z setpoint when the fault latched [m]
-  double max_force_ = 0.0;         // Fz_max in use [N]
+  Vec3 setpoint_ = Vec3::Zero();  // rate-limited fine setpoint [m]
+  double x_hold_ = 0.0;           // decoupled mode: the held fine x [m]
+  double fault_z_ = 0.0;          // fine z setpoint when the fault latched [m]
+  double max_force_ = 0.0;        // Fz_max in use [N]
   SlaveReading reading_;
   SlaveStatus status_;
   std::uint32_t pending_flags_ = 0;  // command() flags carried into the next step

@@ -25,16 +25,16 @@ namespace telenano::slave {
 
 // Bits of SlaveStatus::flags (state this tick).
 namespace status_flags {
-inline constexpr std::uint32_t kContact = 1u << 0;           // tip attached to the sample
-inline constexpr std::uint32_t kForceWarning = 1u << 1;      // |F| above the warning fraction of Fz_max
-inline constexpr std::uint32_t kProbeBroken = 1u << 2;       // |F| passed Fz_max: latched fault
-inline constexpr std::uint32_t kStageLimit = 1u << 3;        // a setpoint or stroke was clamped to the travel
-inline constexpr std::uint32_t kRateLimited = 1u << 4;       // a setpoint change was cut to the speed limit
-inline constexpr std::uint32_t kCommandRejected = 1u << 5;   // a non-finite command was held at the last valid one
-inline constexpr std::uint32_t kSensorSaturated = 1u << 6;   // the bridge ADC hit its full scale
-inline constexpr std::uint32_t kBadTimeStep = 1u << 7;       // step(dt) with dt not finite or <= 0: nothing done
-inline constexpr std::uint32_t kMeniscus = 1u << 8;          // a water meniscus bridges tip and sample
-inline constexpr std::uint32_t kModeUnresolved = 1u << 9;    // substeps too coarse for the cantilever's dynamic mode
+inline constexpr std::uint32_t kContact = 1u << 0;          // tip attached to the sample
+inline constexpr std::uint32_t kForceWarning = 1u << 1;     // |F| above the warning fraction of Fz_max
+inline constexpr std::uint32_t kProbeBroken = 1u << 2;      // |F| passed Fz_max: latched fault
+inline constexpr std::uint32_t kStageLimit = 1u << 3;       // a setpoint or stroke was clamped to the travel
+inline constexpr std::uint32_t kRateLimited = 1u << 4;      // a setpoint change was cut to the speed limit
+inline constexpr std::uint32_t kCommandRejected = 1u << 5;  // a non-finite command was held at the last valid one
+inline constexpr std::uint32_t kSensorSaturated = 1u << 6;  // the bridge ADC hit its full scale
+inline constexpr std::uint32_t kBadTimeStep = 1u << 7;      // step(dt) with dt not finite or <= 0: nothing done
+inline constexpr std::uint32_t kMeniscus = 1u << 8;         // a water meniscus bridges tip and sample
+inline constexpr std::uint32_t kModeUnresolved = 1u << 9;   // substeps too coarse for the cantilever's dynamic mode
 }  // namespace status_flags
 
 enum class SlaveFault : std::uint8_t {
@@ -45,37 +45,37 @@ const char* to_string(SlaveFault fault) noexcept;
 
 // Counters of substeps or calls on which a problem or a limiter acted (never reset by step()).
 struct SlaveWarnings {
-  std::uint64_t rejected_commands = 0;  // non-finite commands held
-  std::uint64_t stage_clamps = 0;       // setpoints or strokes clamped to the travel
-  std::uint64_t rate_limits = 0;        // setpoint changes cut
-  std::uint64_t force_warnings = 0;     // substeps above the warning threshold
-  std::uint64_t sensor_saturations = 0; // ADC full-scale readings
-  std::uint64_t bad_time_steps = 0;     // step() calls refused
-  std::uint64_t blocked_motions = 0;    // substeps in which motion towards the sample was blocked (fault)
+  std::uint64_t rejected_commands = 0;      // non-finite commands held
+  std::uint64_t stage_clamps = 0;           // setpoints or strokes clamped to the travel
+  std::uint64_t rate_limits = 0;            // setpoint changes cut
+  std::uint64_t force_warnings = 0;         // substeps above the warning threshold
+  std::uint64_t sensor_saturations = 0;     // ADC full-scale readings
+  std::uint64_t bad_time_steps = 0;         // step() calls refused
+  std::uint64_t blocked_motions = 0;        // substeps in which motion towards the sample was blocked (fault)
   std::uint64_t unresolved_mode_steps = 0;  // step() calls whose substep did not resolve the cantilever mode
 };
 
 struct SlaveStatus {
-  std::uint32_t flags = 0;           // status_flags::k* of the last step
+  std::uint32_t flags = 0;               // status_flags::k* of the last step
   SlaveFault fault = SlaveFault::kNone;  // latched until clear_fault()
-  double max_force = 0.0;            // Fz_max in use [N]
-  double peak_force = 0.0;           // largest |F| estimated so far [N]
+  double max_force = 0.0;                // Fz_max in use [N]
+  double peak_force = 0.0;               // largest |F| estimated so far [N]
   SlaveWarnings warnings;
   bool ok() const noexcept { return fault == SlaveFault::kNone; }
 };
 
 // What the slave's sensors give (a real instrument has exactly these).
 struct SlaveReading {
-  double t = 0.0;                // slave time [s]
-  std::uint64_t sequence = 0;    // advances with every step()
-  Vec3 p_ST = Vec3::Zero();      // sensed stage (undeflected tip) position in S [m]
-  Vec3 v_ST = Vec3::Zero();      // its sensed rate [m/s]
-  double bridge_voltage = 0.0;   // normal bridge output [V]
-  double lateral_voltage = 0.0;  // lateral bridge output [V]
-  double deflection = 0.0;       // measured d_theta [m]
+  double t = 0.0;                   // slave time [s]
+  std::uint64_t sequence = 0;       // advances with every step()
+  Vec3 p_ST = Vec3::Zero();         // sensed stage (undeflected tip) position in S [m]
+  Vec3 v_ST = Vec3::Zero();         // its sensed rate [m/s]
+  double bridge_voltage = 0.0;      // normal bridge output [V]
+  double lateral_voltage = 0.0;     // lateral bridge output [V]
+  double deflection = 0.0;          // measured d_theta [m]
   double lateral_deflection = 0.0;  // measured d_y [m]
-  Vec3 f_T_S = Vec3::Zero();     // estimated force on the tip in S [N] (> 0 z repulsive)
-  bool in_contact = false;       // contact state
+  Vec3 f_T_S = Vec3::Zero();        // estimated force on the tip in S [N] (> 0 z repulsive)
+  bool in_contact = false;          // contact state
 };
 
 // Where and how deep the tip indents the sample, for the deformation display

@@ -26,8 +26,8 @@ class ForceBranch {
 };
 
 struct StableRootOptions {
-  double g0 = 0.0;           // separation of the probe under no force [m]
-  double compliance = 0.0;   // c: the probe's compliance along the normal [m/N], > 0
+  double g0 = 0.0;                                       // separation of the probe under no force [m]
+  double compliance = 0.0;                               // c: the probe's compliance along the normal [m/N], > 0
   double lo = -std::numeric_limits<double>::infinity();  // the branch's range [m]
   double hi = std::numeric_limits<double>::infinity();
   const ForceAt* start = nullptr;  // the force at the start gap when known (a kept equilibrium)
@@ -40,11 +40,11 @@ struct StableRoot {
   // false: the branch's range ends (at lo or hi) before a stable root, and
   // the caller changes state; gap and force are then not set.
   bool found = false;
-  double gap = 0.0;         // the root [m] (|r| < 1e-13 m), or the last iterate when not converged
-  ForceAt force;            // f there
-  double slope = 1.0;       // dr/dg there [-] (options.slope where not measured)
-  int evaluations = 0;      // force evaluations [-]
-  bool converged = true;    // false: no sign change within the bracketing steps (found stays true)
+  double gap = 0.0;       // the root [m] (|r| < 1e-13 m), or the last iterate when not converged
+  ForceAt force;          // f there
+  double slope = 1.0;     // dr/dg there [-] (options.slope where not measured)
+  int evaluations = 0;    // force evaluations [-]
+  bool converged = true;  // false: no sign change within the bracketing steps (found stays true)
 };
 
 // Walks from `gap` [m] (clamped to [lo, hi]) to the stable root.

@@ -20,21 +20,21 @@
 namespace telenano::slave {
 
 struct TipInteractionParameters : AdhesiveContactParameters {
-  double near_field = 50e-9;        // clearance above which only the point below is sampled [m], > 0
-  int local_iterations = 6;         // Newton samples of the warm-started search [-], 1..50
+  double near_field = 50e-9;  // clearance above which only the point below is sampled [m], > 0
+  int local_iterations = 6;   // Newton samples of the warm-started search [-], 1..50
   surface::ClosestPointOptions global_search{1e-6, surface::Interpolation::kBicubic, 8, 20};
 };
 
 // What the rest of the slave, the sensors and the ground truth read.
 struct TipInteractionOutput : ContactOutput {
-  Vec3 q_S = Vec3::Zero();          // closest surface point in S [m]
-  Vec3 normal_S{0.0, 0.0, 1.0};     // unit surface normal at q [-]
-  double gap_undeflected = 0.0;     // g0: the separation the undeflected tip would have [m]
-  double compliance_nn = 0.0;       // c_nn = n^T C n [m/N]
-  Vec3 f_T_S = Vec3::Zero();        // total force on the tip in S [N]
-  Vec3 friction_S = Vec3::Zero();   // its tangential (friction) part [N]
-  Vec3 p_BT_S = Vec3::Zero();       // tip apex T from the undeflected apex B: the deflection C F [m]
-  Vec3 p_ST = Vec3::Zero();         // tip apex in S [m]
+  Vec3 q_S = Vec3::Zero();         // closest surface point in S [m]
+  Vec3 normal_S{0.0, 0.0, 1.0};    // unit surface normal at q [-]
+  double gap_undeflected = 0.0;    // g0: the separation the undeflected tip would have [m]
+  double compliance_nn = 0.0;      // c_nn = n^T C n [m/N]
+  Vec3 f_T_S = Vec3::Zero();       // total force on the tip in S [N]
+  Vec3 friction_S = Vec3::Zero();  // its tangential (friction) part [N]
+  Vec3 p_BT_S = Vec3::Zero();      // tip apex T from the undeflected apex B: the deflection C F [m]
+  Vec3 p_ST = Vec3::Zero();        // tip apex in S [m]
 };
 
 // Where the next substep starts: the contact's last equilibrium and the
@@ -46,8 +46,8 @@ struct TipWarmStart : ContactWarmStart {
 // Never reset by step.
 struct TipInteractionCounters : ContactCounters {
   std::uint64_t global_searches = 0;
-  std::uint64_t surface_samples = 0;    // bicubic samples of the local search, height-only ones
-                                        // not counted (global searches apart)
+  std::uint64_t surface_samples = 0;  // bicubic samples of the local search, height-only ones
+                                      // not counted (global searches apart)
   std::uint64_t non_finite_inputs = 0;
 };
 
@@ -121,9 +121,9 @@ class TipInteraction {
   AdhesiveContact contact_;
   surface::LocalSearchOptions search_;
   Eigen::Matrix3d C_;
-  Eigen::Matrix3d D_;   // residual compliance of the massless directions [m/N]
+  Eigen::Matrix3d D_;  // residual compliance of the massless directions [m/N]
   Vec3 n_b_;
-  Vec3 phi_;            // mode shape kz C n_b [-]
+  Vec3 phi_;  // mode shape kz C n_b [-]
 };
 
 }  // namespace telenano::slave

@@ -29,18 +29,18 @@
 namespace telenano::surface {
 
 struct ClosestPointOptions {
-  double max_search_radius = 1e-6;                 // bound on the lateral search [xy_unit]
+  double max_search_radius = 1e-6;                        // bound on the lateral search [xy_unit]
   Interpolation interpolation = Interpolation::kBicubic;  // surface to refine on
-  int max_scan = 32;                               // scan samples per side of the square [-]
-  int max_iterations = 20;                         // Gauss-Newton iterations [-]
+  int max_scan = 32;                                      // scan samples per side of the square [-]
+  int max_iterations = 20;                                // Gauss-Newton iterations [-]
 };
 
 struct ClosestPoint {
-  Vec3 q_S{0.0, 0.0, 0.0};         // closest surface point in S [m]
-  Vec3 normal_S{0.0, 0.0, 1.0};    // outward (upward) unit surface normal at q [-]
-  double distance = 0.0;           // |p - q|, >= 0 [m]
-  double separation = 0.0;         // signed gap: +distance - R above the surface, -distance - R below [m]
-  bool converged = false;          // the refinement met its tolerance
+  Vec3 q_S{0.0, 0.0, 0.0};       // closest surface point in S [m]
+  Vec3 normal_S{0.0, 0.0, 1.0};  // outward (upward) unit surface normal at q [-]
+  double distance = 0.0;         // |p - q|, >= 0 [m]
+  double separation = 0.0;       // signed gap: +distance - R above the surface, -distance - R below [m]
+  bool converged = false;        // the refinement met its tolerance
 };
 
 // See the file comment. p_S in S [m], radius >= 0 [m]; the map's z_unit

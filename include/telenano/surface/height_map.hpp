@@ -53,7 +53,7 @@ struct HeightMap {
   std::string xy_unit = "m";  // lateral unit, base SI ("m") after reading
   std::string z_unit = "m";   // value unit, base SI where one exists ("m", "A", "V", "deg")
   std::vector<std::pair<std::string, std::string>> metadata;  // (key, value) as read
-  HeightData data;            // yres * xres values [z_unit], top row first
+  HeightData data;                                            // yres * xres values [z_unit], top row first
 
   // Pixel width and height [xy_unit]. Real-time safe.
   double dx() const noexcept { return xreal / static_cast<double>(xres); }
@@ -67,9 +67,7 @@ struct HeightMap {
 
   // Centre of column c / row r in frame S [xy_unit]. Real-time safe.
   double x_of_col(std::size_t c) const noexcept { return (static_cast<double>(c) + 0.5) * dx(); }
-  double y_of_row(std::size_t r) const noexcept {
-    return (static_cast<double>(yres - r) - 0.5) * dy();
-  }
+  double y_of_row(std::size_t r) const noexcept { return (static_cast<double>(yres - r) - 0.5) * dy(); }
 
   // Smallest and largest finite value [z_unit]; (0, 0) for an empty map.
   std::pair<double, double> z_range() const noexcept;
@@ -86,7 +84,7 @@ HeightMap make_height_map(std::size_t xres, std::size_t yres, double xreal, doub
 
 // What a reader returns: the format's name and every channel in file order.
 struct SurfaceFile {
-  std::string format;              // short name: "gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "synthetic"
+  std::string format;               // short name: "gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "synthetic"
   std::vector<HeightMap> channels;  // at least one after a successful read
 
   // The channel with this id; throws InvalidParameter ("channel") if absent.

@@ -29,14 +29,14 @@ struct ClosestPointWarmStart {
 };
 
 struct LocalClosestPoint {
-  Vec3 q_S = Vec3::Zero();        // closest surface point in S [m]
-  Vec3 normal_S{0.0, 0.0, 1.0};   // outward (upward) unit surface normal at q [-]
+  Vec3 q_S = Vec3::Zero();       // closest surface point in S [m]
+  Vec3 normal_S{0.0, 0.0, 1.0};  // outward (upward) unit surface normal at q [-]
   // +|centre - q| - R above the surface, -|centre - q| - R below [m]; beyond
   // near_field the vertical clearance above the point below, a bound from above.
   double separation = 0.0;
-  int samples = 0;                // bicubic curvature samples taken (height-only reads and
-                                  // the global search's own not counted) [-]
-  bool global_search = false;     // the global search ran
+  int samples = 0;             // bicubic curvature samples taken (height-only reads and
+                               // the global search's own not counted) [-]
+  bool global_search = false;  // the global search ran
 };
 
 // The closest point to the sphere (centre_S [m], radius [m]); updates

@@ -20,7 +20,7 @@ namespace telenano::surface {
 struct AsciiOptions {
   double xreal = std::numeric_limits<double>::quiet_NaN();  // width [m], overrides the header
   double yreal = std::numeric_limits<double>::quiet_NaN();  // height [m], overrides the header
-  std::string z_unit;                                       // value unit (parsed: "nm" scales to m); empty: header or "m"
+  std::string z_unit;  // value unit (parsed: "nm" scales to m); empty: header or "m"
 };
 
 // 40 when the first 4 KiB look like a numeric matrix or a Gwyddion ASCII

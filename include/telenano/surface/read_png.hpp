@@ -21,7 +21,7 @@ struct PngScale {
   double xreal = std::numeric_limits<double>::quiet_NaN();  // width [m], required
   double yreal = std::numeric_limits<double>::quiet_NaN();  // height [m]; NaN: square pixels
   double zmin = 0.0;                                        // height of level 0 [m]
-  double zmax = std::numeric_limits<double>::quiet_NaN();  // height of the top level [m], required
+  double zmax = std::numeric_limits<double>::quiet_NaN();   // height of the top level [m], required
 };
 
 // 100 for the PNG signature.

@@ -52,7 +52,9 @@ struct SampleAllocator {
     }
   }
   template <class U>
-  bool operator==(const SampleAllocator<U>&) const noexcept { return true; }
+  bool operator==(const SampleAllocator<U>&) const noexcept {
+    return true;
+  }
 };
 
 }  // namespace telenano::surface::detail

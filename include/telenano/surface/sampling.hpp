@@ -21,9 +21,9 @@ enum class Interpolation {
 };
 
 struct SurfaceSample {
-  double z = 0.0;      // height [z_unit, m for topography]
-  double dz_dx = 0.0;  // slope along x of S [z_unit / xy_unit]
-  double dz_dy = 0.0;  // slope along y of S (upward in the image) [z_unit / xy_unit]
+  double z = 0.0;                // height [z_unit, m for topography]
+  double dz_dx = 0.0;            // slope along x of S [z_unit / xy_unit]
+  double dz_dy = 0.0;            // slope along y of S (upward in the image) [z_unit / xy_unit]
   Vec3 normal_S{0.0, 0.0, 1.0};  // unit outward (upward) normal (-dz/dx, -dz/dy, 1)/|.| in S [-]
 };
 
@@ -38,10 +38,10 @@ SurfaceSample sample_bicubic(const HeightMap& map, double x, double y) noexcept;
 // a clamped edge, like the gradient. About 1.4 times the cost of
 // sample_bicubic. Real-time safe.
 struct SurfaceCurvatureSample {
-  SurfaceSample first;   // bit for bit what sample_bicubic gives
-  double d2z_dx2 = 0.0;  // [z_unit / xy_unit^2]
-  double d2z_dxdy = 0.0; // [z_unit / xy_unit^2]
-  double d2z_dy2 = 0.0;  // [z_unit / xy_unit^2]
+  SurfaceSample first;    // bit for bit what sample_bicubic gives
+  double d2z_dx2 = 0.0;   // [z_unit / xy_unit^2]
+  double d2z_dxdy = 0.0;  // [z_unit / xy_unit^2]
+  double d2z_dy2 = 0.0;   // [z_unit / xy_unit^2]
 };
 SurfaceCurvatureSample sample_bicubic_curvature(const HeightMap& map, double x, double y) noexcept;
 SurfaceSample sample(const HeightMap& map, double x, double y, Interpolation how) noexcept;

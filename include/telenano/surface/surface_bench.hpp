@@ -15,15 +15,15 @@
 namespace telenano::surface {
 
 struct SurfaceBenchFigures {
-  double gsf_bytes = 0.0, gwy_bytes = 0.0;   // file sizes [B]
-  double t_gsf = 0.0;                         // one .gsf read, median [s]
-  double t_reuse = 0.0;                       // ... into a map that already has its storage [s]
-  double t_gwy = 0.0;                         // one .gwy read [s]
-  double t_memcpy = 0.0;                      // memcpy of the .gsf's byte count between touched buffers [s]
-  double t_gsf_fresh = 0.0;                   // a .gsf read into fresh memory [s]
-  double t_memcpy_fresh = 0.0;                // memcpy into fresh memory of the same size [s]
-  double sample_bilinear_ns = 0.0;            // one bilinear sample within 1 um of a point [ns]
-  double sample_bilinear_cold_ns = 0.0;       // ... spread over the whole map [ns]
+  double gsf_bytes = 0.0, gwy_bytes = 0.0;  // file sizes [B]
+  double t_gsf = 0.0;                       // one .gsf read, median [s]
+  double t_reuse = 0.0;                     // ... into a map that already has its storage [s]
+  double t_gwy = 0.0;                       // one .gwy read [s]
+  double t_memcpy = 0.0;                    // memcpy of the .gsf's byte count between touched buffers [s]
+  double t_gsf_fresh = 0.0;                 // a .gsf read into fresh memory [s]
+  double t_memcpy_fresh = 0.0;              // memcpy into fresh memory of the same size [s]
+  double sample_bilinear_ns = 0.0;          // one bilinear sample within 1 um of a point [ns]
+  double sample_bilinear_cold_ns = 0.0;     // ... spread over the whole map [ns]
 };
 
 // A rough n x n map (10 um, 30 nm correlation length) written to the

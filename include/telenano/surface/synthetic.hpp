@@ -17,12 +17,12 @@ namespace telenano::surface {
 // The array of silicon tips of the paper's Fig. 5 (a TGT1-like grating):
 // cones with a spherical apex on a square lattice.
 struct TipsParams {
-  std::size_t xres = 256, yres = 256;  // [px]
+  std::size_t xres = 256, yres = 256;   // [px]
   double xreal = 10e-6, yreal = 10e-6;  // [m]
-  double height = 700e-9;                // apex above the substrate [m]
-  double pitch = 3e-6;                   // lattice period [m]
-  double half_angle = 0.4363;            // cone half-angle, 25 deg [rad]
-  double apex_radius = 10e-9;            // apex curvature radius [m]
+  double height = 700e-9;               // apex above the substrate [m]
+  double pitch = 3e-6;                  // lattice period [m]
+  double half_angle = 0.4363;           // cone half-angle, 25 deg [rad]
+  double apex_radius = 10e-9;           // apex curvature radius [m]
 };
 HeightMap make_tips(const TipsParams& p);
 
@@ -30,7 +30,7 @@ HeightMap make_tips(const TipsParams& p);
 // positions (rejection sampling; fewer than `count` when the area is full).
 struct ParticlesParams {
   std::size_t xres = 256, yres = 256;  // [px]
-  double xreal = 1e-6, yreal = 1e-6;  // [m]
+  double xreal = 1e-6, yreal = 1e-6;   // [m]
   double radius = 20e-9;               // particle radius [m]
   std::size_t count = 30;              // particles wanted [-]
   std::uint64_t seed = 1;
@@ -41,7 +41,7 @@ HeightMap make_particles(const ParticlesParams& p);
 // along direction `angle` from +x, with tanh-smoothed edges.
 struct StepsParams {
   std::size_t xres = 256, yres = 256;  // [px]
-  double xreal = 1e-6, yreal = 1e-6;  // [m]
+  double xreal = 1e-6, yreal = 1e-6;   // [m]
   double step_height = 0.314e-9;       // Si(111) bilayer step [m]
   double terrace_width = 100e-9;       // [m]
   double angle = 0.0;                  // rise direction [rad]
@@ -53,10 +53,10 @@ HeightMap make_steps(const StepsParams& p);
 // (periodic), autocorrelation ~ exp(-r^2 / correlation_length^2), scaled to
 // exactly `rms` and zero mean.
 struct RoughParams {
-  std::size_t xres = 256, yres = 256;   // [px]
+  std::size_t xres = 256, yres = 256;  // [px]
   double xreal = 1e-6, yreal = 1e-6;   // [m]
-  double rms = 1e-9;                    // rms height [m]
-  double correlation_length = 20e-9;    // [m]
+  double rms = 1e-9;                   // rms height [m]
+  double correlation_length = 20e-9;   // [m]
   std::uint64_t seed = 1;
 };
 HeightMap make_rough(const RoughParams& p);

@@ -19,8 +19,8 @@ std::vector<double> ticks(double lo, double hi, double step);
 double nice_length_below(double limit) noexcept;
 
 struct LengthUnit {
-  double per_metre = 1.0;    // multiply metres by this to get the unit
-  std::string_view name;     // "nm", "um" ... (the micro sign as "\u00b5m")
+  double per_metre = 1.0;  // multiply metres by this to get the unit
+  std::string_view name;   // "nm", "um" ... (the micro sign as "\u00b5m")
 };
 
 // The unit for lengths of this size [m]: pm below 1 nm, nm below 1 um, um

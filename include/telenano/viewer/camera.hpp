@@ -20,12 +20,12 @@ enum class ViewMode {
 inline constexpr double kDefaultDistance = 3.3;  // camera distance that frames the whole scan [G units]
 
 struct OrbitCamera {
-  double yaw = -0.45;                 // azimuth about z_G; 0 looks along +y from the front, x to the right [rad]
-  double pitch = 0.6;                 // elevation of the eye above the x-y plane, clamped to +-1.55 [rad]
-  double distance = kDefaultDistance; // eye to target, clamped to [0.05, 50] [G units]; the 2-D zoom is
-                                      // kDefaultDistance / distance
-  Vec3 target{0.0, 0.0, 0.0};         // point looked at (3-D) or shown at the image centre (2-D) [G units]
-  double fov_y = 0.52;                // vertical field of view of the 3-D view [rad]
+  double yaw = -0.45;                  // azimuth about z_G; 0 looks along +y from the front, x to the right [rad]
+  double pitch = 0.6;                  // elevation of the eye above the x-y plane, clamped to +-1.55 [rad]
+  double distance = kDefaultDistance;  // eye to target, clamped to [0.05, 50] [G units]; the 2-D zoom is
+                                       // kDefaultDistance / distance
+  Vec3 target{0.0, 0.0, 0.0};          // point looked at (3-D) or shown at the image centre (2-D) [G units]
+  double fov_y = 0.52;                 // vertical field of view of the 3-D view [rad]
 
   // Mouse-style controls. orbit turns by (dyaw, dpitch) [rad]; pan moves the
   // target by (right, up) fractions of the visible height; zoom divides the
@@ -54,11 +54,11 @@ struct PixelBox {
 
 struct ViewTransform {
   ViewMode mode = ViewMode::kSurface3d;
-  int width = 1, height = 1;       // viewport [px]
-  Eigen::Matrix4d view;            // G -> eye
-  Eigen::Matrix4d projection;      // eye -> clip
-  Eigen::Matrix4d view_projection; // G -> clip
-  Vec3 eye_G{0.0, 0.0, 1.0};       // eye position (3-D) or a point far above (2-D) [G units]
+  int width = 1, height = 1;         // viewport [px]
+  Eigen::Matrix4d view;              // G -> eye
+  Eigen::Matrix4d projection;        // eye -> clip
+  Eigen::Matrix4d view_projection;   // G -> clip
+  Vec3 eye_G{0.0, 0.0, 1.0};         // eye position (3-D) or a point far above (2-D) [G units]
   Vec3 toward_eye_G{0.0, 0.0, 1.0};  // unit vector from the target toward the eye [-]
 
   ScreenPoint project(const Vec3& p_G) const noexcept;

@@ -12,13 +12,14 @@
 namespace telenano::viewer {
 
 struct RgbaImage {
-  int width = 0;                      // [px]
-  int height = 0;                     // [px]
-  std::vector<std::uint8_t> pixels;   // width * height * 4 bytes, R G B A, top row first
+  int width = 0;                     // [px]
+  int height = 0;                    // [px]
+  std::vector<std::uint8_t> pixels;  // width * height * 4 bytes, R G B A, top row first
 
   // Colour at column x, row y from the top (no bounds check).
   Rgb8 at(int x, int y) const noexcept {
-    const std::size_t i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
+    const std::size_t i =
+        (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 4;
     return {pixels[i], pixels[i + 1], pixels[i + 2]};
   }
 };

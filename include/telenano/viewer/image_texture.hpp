@@ -21,7 +21,7 @@ class ImageTexture {
   // than GL_MAX_TEXTURE_SIZE).
   void upload(const RgbaImage& image);
 
-  unsigned int id() const noexcept;                 // the GL texture name (0 before the first upload)
+  unsigned int id() const noexcept;                // the GL texture name (0 before the first upload)
   int width() const noexcept { return width_; }    // [px]
   int height() const noexcept { return height_; }  // [px]
 

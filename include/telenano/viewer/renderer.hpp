@@ -41,17 +41,17 @@ struct RendererOptions {
 
 // The colour range and units the overlay labels.
 struct SurfaceInfo {
-  std::size_t xres = 0, yres = 0;  // [px]
-  double xreal = 0.0, yreal = 0.0; // [m]
-  double z_lo = 0.0, z_hi = 0.0;   // heights at the ends of the palette [z_unit]
+  std::size_t xres = 0, yres = 0;   // [px]
+  double xreal = 0.0, yreal = 0.0;  // [m]
+  double z_lo = 0.0, z_hi = 0.0;    // heights at the ends of the palette [z_unit]
   std::string z_unit = "m";
   std::string title;
 };
 
 // What the last render() drew.
 struct FrameStats {
-  GridChoice grid;             // the LOD grid (lod_grid mesh, 3-D view)
-  std::size_t triangles = 0;   // surface triangles drawn
+  GridChoice grid;            // the LOD grid (lod_grid mesh, 3-D view)
+  std::size_t triangles = 0;  // surface triangles drawn
 };
 
 class Renderer {

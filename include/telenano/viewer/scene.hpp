@@ -26,10 +26,10 @@ struct ForceGlyph {
 };
 
 struct TipMarker {
-  bool show = true;              // draw the ball, its lines and the force cone
-  Vec3 p_ST{0.0, 0.0, 0.0};      // tip apex T in S [m]; the ball is drawn resting on it
-  Vec3 f_T_S{0.0, 0.0, 0.0};     // force of the sample on the tip, in S [N]; z > 0 repulsive
-  bool in_contact = false;       // the ball is drawn red
+  bool show = true;           // draw the ball, its lines and the force cone
+  Vec3 p_ST{0.0, 0.0, 0.0};   // tip apex T in S [m]; the ball is drawn resting on it
+  Vec3 f_T_S{0.0, 0.0, 0.0};  // force of the sample on the tip, in S [N]; z > 0 repulsive
+  bool in_contact = false;    // the ball is drawn red
 };
 
 struct Scene {

@@ -11,10 +11,10 @@
 namespace telenano::viewer {
 
 struct StillOptions {
-  int width = 1024;                // [px], in [16, 8192]
-  int height = 768;                // [px], in [16, 8192]
-  int samples = 4;                 // multisampling, 0 or 2..8
-  bool overlay = true;             // axes, bars and readout text
+  int width = 1024;     // [px], in [16, 8192]
+  int height = 768;     // [px], in [16, 8192]
+  int samples = 4;      // multisampling, 0 or 2..8
+  bool overlay = true;  // axes, bars and readout text
   RendererOptions renderer;
 };
 

@@ -12,11 +12,12 @@
 
 namespace telenano::viewer {
 
-inline constexpr double kBallRadius = 0.02;       // [G units]
-inline constexpr double kConeMaxLength = 0.24;    // at full_scale [G units]
-inline constexpr double kConeMinLength = 0.03;    // the log scale's length at its floor [G units]
-inline constexpr double kConeBaseRatio = 0.25;    // base radius / length [-]
-inline constexpr double kConeGap = 0.6 * kBallRadius;  // between the ball and the cone: the ball stays visible [G units]
+inline constexpr double kBallRadius = 0.02;     // [G units]
+inline constexpr double kConeMaxLength = 0.24;  // at full_scale [G units]
+inline constexpr double kConeMinLength = 0.03;  // the log scale's length at its floor [G units]
+inline constexpr double kConeBaseRatio = 0.25;  // base radius / length [-]
+inline constexpr double kConeGap =
+    0.6 * kBallRadius;  // between the ball and the cone: the ball stays visible [G units]
 
 // Centre of the ball for a tip apex at p_ST: resting on the apex, so that it
 // touches the drawn surface when the tip touches the sample, whatever the
@@ -31,9 +32,9 @@ double cone_length(const ForceGlyph& glyph, double magnitude) noexcept;
 
 struct Cone {
   bool visible = false;
-  Vec3 apex_G{0.0, 0.0, 0.0};   // [G units]
-  Vec3 base_G{0.0, 0.0, 0.0};   // centre of the base disc [G units]
-  double base_radius = 0.0;     // [G units]
+  Vec3 apex_G{0.0, 0.0, 0.0};  // [G units]
+  Vec3 base_G{0.0, 0.0, 0.0};  // centre of the base disc [G units]
+  double base_radius = 0.0;    // [G units]
 };
 
 // The cone for the force f_T_S on the ball centred at ball_G: its axis runs

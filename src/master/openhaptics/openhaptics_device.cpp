@@ -3,12 +3,12 @@
 // reference. Untested here: no SDK, no device.
 #include "telenano/master/openhaptics_device.hpp"
 
-#include <HD/hd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <string>
+
+#include <HD/hd.h>
 
 #include "telenano/core/error.hpp"
 #include "telenano/core/triple_buffer.hpp"
@@ -26,8 +26,8 @@ DeviceSpec initial_spec() {
 
 std::string hd_error_text(const HDErrorInfo& e) {
   const char* text = hdGetErrorString(e.errorCode);
-  return std::string(text != nullptr ? text : "unknown HD error") + " (HD error " +
-         std::to_string(e.errorCode) + ", internal " + std::to_string(e.internalErrorCode) + ")";
+  return std::string(text != nullptr ? text : "unknown HD error") + " (HD error " + std::to_string(e.errorCode) +
+         ", internal " + std::to_string(e.internalErrorCode) + ")";
 }
 
 }  // namespace
@@ -52,12 +52,12 @@ struct OpenHapticsDevice::Impl {
   TripleBuffer<Sample> samples;
   TripleBuffer<Force> forces;
   std::atomic<bool> stop{false};
-  std::uint64_t servo_tick = 0;         // servo thread only
-  std::uint64_t last_seen_tick = 0;     // haptic thread only
-  double stale_time = 0.0;              // haptic thread: time without a new servo tick [s]
-  double servo_period = 1e-3;           // [s]
-  std::uint64_t sequence = 0;           // haptic thread
-  double t = 0.0;                       // haptic thread [s]
+  std::uint64_t servo_tick = 0;      // servo thread only
+  std::uint64_t last_seen_tick = 0;  // haptic thread only
+  double stale_time = 0.0;           // haptic thread: time without a new servo tick [s]
+  double servo_period = 1e-3;        // [s]
+  std::uint64_t sequence = 0;        // haptic thread
+  double t = 0.0;                    // haptic thread [s]
 
   static HDCallbackCode HDCALLBACK servo(void* data) {
     auto* self = static_cast<Impl*>(data);
@@ -120,8 +120,8 @@ void OpenHapticsDevice::do_open() {
   s.workspace_radius = 0.5 * std::min({s.workspace_size[0], s.workspace_size[1], s.workspace_size[2]});
   if (max_force > 0) s.max_force = max_force;
   if (max_cont > 0) s.max_continuous_force = std::min(max_cont, s.max_force);
-  if (max_stiff > 0) s.max_stiffness = 1e3 * max_stiff;   // N/mm -> N/m
-  if (max_damp > 0) s.max_damping = 1e3 * max_damp;       // N/(mm/s) -> N s/m
+  if (max_stiff > 0) s.max_stiffness = 1e3 * max_stiff;  // N/mm -> N/m
+  if (max_damp > 0) s.max_damping = 1e3 * max_damp;      // N/(mm/s) -> N s/m
   if (rate > 0) s.servo_rate = static_cast<double>(rate);
   validate_spec(s);
   spec_ = s;
@@ -155,12 +155,14 @@ void OpenHapticsDevice::do_calibrate() {
   // HD_CALIBRATION_NEEDS_UPDATE: let the device pick its supported style.
   HDint styles = 0;
   hdGetIntegerv(HD_CALIBRATION_STYLE, &styles);
-  if (styles & HD_CALIBRATION_AUTO) hdUpdateCalibration(HD_CALIBRATION_AUTO);
-  else if (styles & HD_CALIBRATION_INKWELL) hdUpdateCalibration(HD_CALIBRATION_INKWELL);
-  else if (styles & HD_CALIBRATION_ENCODER_RESET) hdUpdateCalibration(HD_CALIBRATION_ENCODER_RESET);
+  if (styles & HD_CALIBRATION_AUTO)
+    hdUpdateCalibration(HD_CALIBRATION_AUTO);
+  else if (styles & HD_CALIBRATION_INKWELL)
+    hdUpdateCalibration(HD_CALIBRATION_INKWELL);
+  else if (styles & HD_CALIBRATION_ENCODER_RESET)
+    hdUpdateCalibration(HD_CALIBRATION_ENCODER_RESET);
   const HDErrorInfo e = hdGetError();
-  if (HD_DEVICE_ERROR(e))
-    throw Error("OpenHaptics device '" + model_ + "': calibration failed: " + hd_error_text(e));
+  if (HD_DEVICE_ERROR(e)) throw Error("OpenHaptics device '" + model_ + "': calibration failed: " + hd_error_text(e));
 }
 
 void OpenHapticsDevice::do_close() noexcept {
