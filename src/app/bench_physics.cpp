@@ -2,7 +2,6 @@
 // (fast path), a plain safeguarded-Newton solve of the same equations and DMT
 // for scale, measured in the same run on the same separations.
 #include <iostream>
-#include <memory>
 
 #include <fmt/format.h>
 
@@ -27,12 +26,8 @@ void run_physics_bench(bool json) {
       fast, newton, dmt);
 }
 
-const RegisterBench kPhysics("physics", [](CLI::App& bench) {
-  auto json = std::make_shared<bool>(false);
-  auto* cmd = bench.add_subcommand("physics", "Maugis-Dugdale force per call: fast exact vs Newton vs DMT");
-  cmd->add_flag("--json", *json, "Print JSON {md_exact_ns, md_newton_ns, dmt_ns}");
-  cmd->callback([json] { run_physics_bench(*json); });
-});
+const RegisterBench kPhysics("physics", "Maugis-Dugdale force per call: fast exact vs Newton vs DMT",
+                             "md_exact_ns, md_newton_ns, dmt_ns", run_physics_bench);
 
 }  // namespace
 }  // namespace telenano::app

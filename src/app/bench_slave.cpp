@@ -3,7 +3,6 @@
 // on a 1024^2 and a 4096^2 map. Goal: <= 1 us, so that 10 substeps fit in a
 // 10 kHz tick, and no growth with the map (the closest-point search is local).
 #include <iostream>
-#include <memory>
 
 #include <fmt/format.h>
 
@@ -35,12 +34,8 @@ void run_slave_bench(bool json) {
       ns1, ns4);
 }
 
-const RegisterBench kSlave("slave", [](CLI::App& bench) {
-  auto json = std::make_shared<bool>(false);
-  auto* cmd = bench.add_subcommand("slave", "Simulated AFM substep on 1024^2 and 4096^2 maps");
-  cmd->add_flag("--json", *json, "Print JSON {step_ns, step_ns_4096}");
-  cmd->callback([json] { run_slave_bench(*json); });
-});
+const RegisterBench kSlave("slave", "Simulated AFM substep on 1024^2 and 4096^2 maps", "step_ns, step_ns_4096",
+                           run_slave_bench);
 
 }  // namespace
 }  // namespace telenano::app

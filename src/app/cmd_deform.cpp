@@ -171,24 +171,29 @@ void run_deform(const DeformOptions& o) {
 }
 
 const RegisterCommand kDeform("deform", [](CLI::App& parent) {
-  auto o = std::make_shared<DeformOptions>();
   auto* cmd = parent.add_subcommand(
       "deform",
       "Write one fuzzy surface deformation (paper Sec. 4.2.1) as .gsf/.gwy, or --report the shape "
       "comparison with the elastic half-space");
-  cmd->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
-  cmd->add_option("--at", o->at, "Contact point X,Y in frame S [m] (origin bottom-left of the scan)");
-  cmd->add_option("--depth", o->depth, "Indentation d0 [m]");
-  cmd->add_option("--load", o->load, "Normal load P [N] instead of --depth (needs the sample's material)");
-  cmd->add_option("--radius", o->radius, "Tip radius R [m] (default 30e-9)");
-  cmd->add_option("--material", o->material, "Sample material from the physics table (Maugis-Dugdale dent)");
-  cmd->add_option("--youngs-modulus", o->youngs_modulus, "Sample Young's modulus E [Pa] (Hertz dent)");
-  cmd->add_option("--poisson", o->poisson, "Sample Poisson ratio nu [-] (with --youngs-modulus)");
-  cmd->add_option("--tip-material", o->tip_material, "Tip material from the physics table (default Si)");
-  cmd->add_option("--out", o->out, "Output file, .gsf or .gwy");
-  cmd->add_flag("--report", o->report,
-                "Print the RMS shape difference to the Boussinesq reference over loads and materials");
-  cmd->add_flag("--json", o->json, "Print JSON");
+  auto o = std::make_shared<DeformOptions>();
+  auto* where = cmd->add_option_group("Where", "The scan and the contact point");
+  where->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
+  where->add_option("--at", o->at, "Contact point X,Y in frame S [m] (origin bottom-left of the scan)");
+  auto* dent = cmd->add_option_group("Dent", "How deep, or under which load, and the tip");
+  dent->add_option("--depth", o->depth, "Indentation d0 [m]");
+  dent->add_option("--load", o->load, "Normal load P [N] instead of --depth (needs the sample's material)");
+  dent->add_option("--radius", o->radius, "Tip radius R [m] (default 30e-9)");
+  auto* materials =
+      cmd->add_option_group("Materials", "The sample and the tip (physics table), or the sample's elastic constants");
+  materials->add_option("--material", o->material, "Sample material from the physics table (Maugis-Dugdale dent)");
+  materials->add_option("--youngs-modulus", o->youngs_modulus, "Sample Young's modulus E [Pa] (Hertz dent)");
+  materials->add_option("--poisson", o->poisson, "Sample Poisson ratio nu [-] (with --youngs-modulus)");
+  materials->add_option("--tip-material", o->tip_material, "Tip material from the physics table (default Si)");
+  auto* output = cmd->add_option_group("Output", "The file written, or the report");
+  output->add_option("--out", o->out, "Output file, .gsf or .gwy");
+  output->add_flag("--report", o->report,
+                   "Print the RMS shape difference to the Boussinesq reference over loads and materials");
+  output->add_flag("--json", o->json, "Print JSON");
   cmd->callback([o] { run_deform(*o); });
 });
 

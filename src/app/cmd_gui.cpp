@@ -11,11 +11,10 @@
 #include <string>
 
 #include "command.hpp"
-#include "parse_values.hpp"
 #include "stack_options.hpp"
 #include "telenano/experiment/runners.hpp"
 #include "telenano/gui/gui_window.hpp"
-#include "telenano/viewer/palette.hpp"
+#include "window_options.hpp"
 
 namespace telenano::app {
 namespace {
@@ -23,11 +22,8 @@ namespace {
 struct GuiCommandOptions {
   StackOptions stack;
   std::string level = "none";
-  std::string view = "3d";
-  std::string palette = "gold";
+  WindowOptions window;
   double seconds = 0.0;
-  std::string screenshot;
-  std::string size = "1400x900";
   std::string experiment;
   std::string experiment_config;
   std::string experiment_out;
@@ -37,18 +33,12 @@ void run_gui(const GuiCommandOptions& o) {
   gui::GuiSettings s = gui::default_gui_settings();
   s.stack = to_stack_config(o.stack);
   s.levelling = viewer::levelling_by_name(o.level);
-  if (o.view != "3d" && o.view != "2d") throw InvalidParameter("--view", o.view, "must be 3d or 2d");
-  viewer::palette_by_name(o.palette);  // checked before the window opens
+  check_window_options(o.window);
   if (!(o.seconds >= 0.0 && o.seconds <= 86400.0))
     throw InvalidParameter("--seconds", o.seconds, "must be in [0, 86400] s");
   gui::GuiWindowOptions w;
-  const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
-  w.width = static_cast<int>(width);
-  w.height = static_cast<int>(height);
+  apply_window_options(o.window, w);
   w.seconds = o.seconds;
-  w.screenshot = o.screenshot;
-  w.view_2d = o.view == "2d";
-  w.palette = o.palette;
   w.experiments = experiment::runners();
   if (!o.experiment.empty()) {
     std::string names;
@@ -72,11 +62,8 @@ const RegisterCommand kGui("gui", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand("gui", "Interactive 3-D/2-D interface over a live session (needs a display)");
   add_stack_options(*cmd, o->stack);
   cmd->add_option("--level", o->level, "Levelling of the scan: none, plane, lines")->capture_default_str();
-  cmd->add_option("--view", o->view, "3d or 2d at the start")->capture_default_str();
-  cmd->add_option("--palette", o->palette, "gray, gold, afmhot, viridis")->capture_default_str();
-  cmd->add_option("--size", o->size, "Window size WxH [px]")->capture_default_str();
+  add_window_options(*cmd, o->window);
   cmd->add_option("--seconds", o->seconds, "Close by itself after this long [s] (0: when closed)");
-  cmd->add_option("--screenshot", o->screenshot, "Write the last frame to this PNG before closing");
   cmd->add_option("--experiment", o->experiment,
                   "Run this experiment at the start (touch-z, touch-xy, deform-sequence); --seconds then counts "
                   "from its end");

@@ -19,12 +19,11 @@
 #include "loop_stats_json.hpp"
 #include "master_gui_session.hpp"
 #include "net_options.hpp"
-#include "parse_values.hpp"
 #include "session_options.hpp"
 #include "stop_signal.hpp"
 #include "telenano/gui/gui_window.hpp"
 #include "telenano/net/master_station.hpp"
-#include "telenano/viewer/palette.hpp"
+#include "window_options.hpp"
 
 namespace telenano::app {
 namespace {
@@ -40,10 +39,7 @@ struct MasterOptions : SessionRunOptions {
   // --gui and its window.
   bool gui = false;
   std::string view_surface;
-  std::string view = "3d";
-  std::string palette = "gold";
-  std::string size = "1400x900";
-  std::string screenshot;
+  WindowOptions window;
 };
 
 // The link statistics on stderr every --log-interval seconds (0: never).
@@ -70,12 +66,7 @@ gui::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& sta
   gs.stack = station.params().stack;
   gs.stack.surface = station.station().surface;
   gui::GuiWindowOptions w;
-  const auto [width, height] = parse_numbers<2>("--size", o.size, 'x', "must be WxH in pixels, e.g. 1400x900");
-  w.width = static_cast<int>(width);
-  w.height = static_cast<int>(height);
-  w.screenshot = o.screenshot;
-  w.view_2d = o.view == "2d";
-  w.palette = o.palette;
+  apply_window_options(o.window, w);
   w.external_session = &view;
   runtime::Session& s = station.session();
   LinkLog log(station, o.log_interval);
@@ -88,11 +79,11 @@ gui::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& sta
 
 void run_master(const MasterOptions& o) {
   check_run_seconds(o.seconds);
-  if (o.view != "3d" && o.view != "2d") throw InvalidParameter("--view", o.view, "must be 3d or 2d");
-  viewer::palette_by_name(o.palette);  // checked before connecting
-  if (!o.gui && (!o.view_surface.empty() || !o.screenshot.empty()))
-    throw InvalidParameter(!o.screenshot.empty() ? "--screenshot" : "--view-surface",
-                           !o.screenshot.empty() ? o.screenshot : o.view_surface, "needs --gui");
+  check_window_options(o.window);  // before connecting
+  const std::string& shot = o.window.screenshot;
+  if (!o.gui && (!o.view_surface.empty() || !shot.empty()))
+    throw InvalidParameter(!shot.empty() ? "--screenshot" : "--view-surface", !shot.empty() ? shot : o.view_surface,
+                           "needs --gui");
   check_interval("--log-interval", o.log_interval, "no log");
   net::MasterStationParams p;
   p.stack = to_stack_config(o.stack);
@@ -161,9 +152,8 @@ void run_master(const MasterOptions& o) {
                              : window_closed  ? "window"
                                               : "end"}});
   if (o.gui) doc["gui"] = {{"frames", window.frames}, {"dents_shown", window.dents_shown}, {"error", window.error}};
-  const runtime::RecordingSummary recording =
-      recorder ? add_recording_json(doc, o.record, *recorder) : runtime::RecordingSummary{};
-  if (recorder) doc["max_hand_force_N"] = recording.max_hand_force;
+  const auto recording = add_recording_json(doc, o.record, recorder.get());
+  if (recording) doc["max_hand_force_N"] = recording->max_hand_force;
   if (o.json) {
     print_json(doc);
     return;
@@ -172,7 +162,7 @@ void run_master(const MasterOptions& o) {
                            s.ticks(), p.stack.session.rate_hz, doc["seconds"].get<double>(),
                            s.realtime_granted() ? "granted" : "not granted", st.missed.load(), w.slave_timeouts);
   std::cout << link_line("master", link) << '\n';
-  if (recorder) std::cout << recording_line(o.record, recording);
+  if (recording) std::cout << recording_line(o.record, *recording);
 }
 
 const RegisterCommand kMaster("master", [](CLI::App& parent) {
@@ -200,10 +190,7 @@ const RegisterCommand kMaster("master", [](CLI::App& parent) {
                 "the mouse driving the virtual device; closing the window ends the run");
   cmd->add_option("--view-surface", o->view_surface,
                   "With --gui: a local copy of the station's scan to show (default: the station's own spec)");
-  cmd->add_option("--view", o->view, "With --gui: 3d or 2d at the start")->capture_default_str();
-  cmd->add_option("--palette", o->palette, "With --gui: gray, gold, afmhot, viridis")->capture_default_str();
-  cmd->add_option("--size", o->size, "With --gui: window size WxH [px]")->capture_default_str();
-  cmd->add_option("--screenshot", o->screenshot, "With --gui: write the last frame to this PNG before closing");
+  add_window_options(*cmd, o->window, " (with --gui)");
   add_net_options(*cmd, o->net);
   cmd->callback([o] { run_master(*o); });
 });

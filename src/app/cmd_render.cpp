@@ -155,28 +155,33 @@ const RegisterCommand kRender("render", [](CLI::App& parent) {
   auto o = std::make_shared<RenderOptions>();
   auto* cmd = parent.add_subcommand(
       "render", "Render the scan, the tip ball and the force cone (paper Sec. 4.2) headless to a PNG");
-  cmd->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
-  cmd->add_option("--channel", o->channel, "Channel id in the file (default: the first)");
-  cmd->add_option("--level", o->level, "Levelling: none, plane, lines (default none)");
-  cmd->add_option("--view", o->view, "3d (lit surface, default) or 2d (gray-level image)");
-  cmd->add_option("--tip", o->tip, "Tip apex X,Y,Z in frame S [m] (origin bottom-left of the scan)");
-  cmd->add_option("--force", o->force, "Force on the tip FX,FY,FZ in frame S [N], z > 0 repulsive (default 0,0,0)");
-  cmd->add_option("--contact", o->contact,
+  auto* scan = cmd->add_option_group("Scan", "The surface and its dent");
+  scan->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
+  scan->add_option("--channel", o->channel, "Channel id in the file (default: the first)");
+  scan->add_option("--level", o->level, "Levelling: none, plane, lines (default none)");
+  scan->add_option("--dent", o->dent, "Deform the surface under the tip by this depth [m] (fuzzy dent, Hertz radius)");
+  auto* tip = cmd->add_option_group("Tip", "The tip ball");
+  tip->add_option("--tip", o->tip, "Tip apex X,Y,Z in frame S [m] (origin bottom-left of the scan)");
+  tip->add_flag("--tip-above-surface", o->relative, "The Z of --tip is the apex's height above the surface at X,Y");
+  tip->add_option("--tip-radius", o->tip_radius, "Tip radius for --contact auto and --dent [m] (default 30e-9)");
+  tip->add_option("--contact", o->contact,
                   "Ball red: auto (the tip's sphere touches the surface), yes or no (default auto)");
-  cmd->add_option("--tip-radius", o->tip_radius, "Tip radius for --contact auto and --dent [m] (default 30e-9)");
-  cmd->add_flag("--tip-above-surface", o->relative, "The Z of --tip is the apex's height above the surface at X,Y");
-  cmd->add_option("--dent", o->dent, "Deform the surface under the tip by this depth [m] (fuzzy dent, Hertz radius)");
-  cmd->add_option("--palette", o->palette, "gray, gold, afmhot, viridis (default gold in 3d, gray in 2d)");
-  cmd->add_option("--camera", o->camera,
-                  "Orbit camera YAW,PITCH[,DISTANCE]: degrees, degrees, scan lengths (default -26,34,3.3)");
-  cmd->add_option("--force-scale", o->force_scale, "Cone size: linear or log in |F| (default linear)");
-  cmd->add_option("--force-full", o->force_full, "|F| at which the cone is full size [N] (default 200e-9)");
-  cmd->add_option("--z-scale", o->z_scale, "Vertical exaggeration of heights [-] (default 0: automatic)");
-  cmd->add_option("--size", o->size, "Image size WxH [px] (default 1024x768)");
-  cmd->add_option("--samples", o->samples, "Multisampling: 0 or 2..8 (default 4)");
-  cmd->add_flag("--no-overlay", o->no_overlay, "Leave out axes, colour bar and text");
-  cmd->add_option("--out", o->out, "PNG file to write");
-  cmd->add_flag("--json", o->json, "Print JSON {out, width, height, view, palette, in_contact, tip, xres, yres}");
+  auto* force = cmd->add_option_group("Force", "The force cone");
+  force->add_option("--force", o->force, "Force on the tip FX,FY,FZ in frame S [N], z > 0 repulsive (default 0,0,0)");
+  force->add_option("--force-scale", o->force_scale, "Cone size: linear or log in |F| (default linear)");
+  force->add_option("--force-full", o->force_full, "|F| at which the cone is full size [N] (default 200e-9)");
+  auto* view = cmd->add_option_group("View", "How the scene is seen");
+  view->add_option("--view", o->view, "3d (lit surface, default) or 2d (gray-level image)");
+  view->add_option("--palette", o->palette, "gray, gold, afmhot, viridis (default gold in 3d, gray in 2d)");
+  view->add_option("--camera", o->camera,
+                   "Orbit camera YAW,PITCH[,DISTANCE]: degrees, degrees, scan lengths (default -26,34,3.3)");
+  view->add_option("--z-scale", o->z_scale, "Vertical exaggeration of heights [-] (default 0: automatic)");
+  auto* image = cmd->add_option_group("Image", "The PNG written");
+  image->add_option("--size", o->size, "Image size WxH [px] (default 1024x768)");
+  image->add_option("--samples", o->samples, "Multisampling: 0 or 2..8 (default 4)");
+  image->add_flag("--no-overlay", o->no_overlay, "Leave out axes, colour bar and text");
+  image->add_option("--out", o->out, "PNG file to write");
+  image->add_flag("--json", o->json, "Print JSON {out, width, height, view, palette, in_contact, tip, xres, yres}");
   cmd->callback([o] { run_render(*o); });
 });
 

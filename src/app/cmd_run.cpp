@@ -41,9 +41,8 @@ void run_session(const SessionRunOptions& o) {
   const runtime::LoopStats& st = s.stats();
   nlohmann::json doc = session_json(s);
   doc["components_us"] = components_us(st);
-  const runtime::RecordingSummary recording =
-      recorder ? add_recording_json(doc, o.record, *recorder) : runtime::RecordingSummary{};
-  if (recorder) doc["events"] = recording.events;
+  const auto recording = add_recording_json(doc, o.record, recorder.get());
+  if (recording) doc["events"] = recording->events;
   if (o.json) {
     print_json(doc);
     return;
@@ -53,7 +52,7 @@ void run_session(const SessionRunOptions& o) {
                            s.realtime_granted() ? "granted" : "not granted", st.missed.load());
   std::cout << fmt::format("period error p99 {:.1f} us, tick p99 {:.1f} us\n",
                            doc["period_error_us"]["p99"].get<double>(), doc["tick_us"]["p99"].get<double>());
-  if (recorder) std::cout << recording_line(o.record, recording);
+  if (recording) std::cout << recording_line(o.record, *recording);
 }
 
 const RegisterCommand kRun("run", [](CLI::App& parent) {

@@ -32,6 +32,9 @@ struct RegisterCommand {
 };
 struct RegisterBench {
   RegisterBench(std::string name, AddCommand add);
+  // A benchmark whose one flag is --json: run(json). `keys` lists the JSON's
+  // keys for the help text.
+  RegisterBench(std::string name, std::string description, std::string keys, std::function<void(bool json)> run);
 };
 
 // Prints a JSON document on stdout (2-space indent, full double precision).

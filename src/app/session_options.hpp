@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -40,13 +41,14 @@ inline nlohmann::json session_json(runtime::Session& s) {
 
 // The recording `recorder` wrote into `path`, read back: its summary, and its
 // "record", "samples", "dropped_samples", "max_repulsive_N",
-// "max_attractive_N", "contact_ticks" in `doc`.
-inline runtime::RecordingSummary add_recording_json(nlohmann::json& doc, const std::string& path,
-                                                    const runtime::Recorder& recorder) {
+// "max_attractive_N", "contact_ticks" in `doc`. Nothing without a recorder.
+inline std::optional<runtime::RecordingSummary> add_recording_json(nlohmann::json& doc, const std::string& path,
+                                                                   const runtime::Recorder* recorder) {
+  if (recorder == nullptr) return std::nullopt;
   const runtime::RecordingSummary r = runtime::summarize_recording(path);
   doc["record"] = path;
   doc["samples"] = r.samples;
-  doc["dropped_samples"] = recorder.dropped_samples();
+  doc["dropped_samples"] = recorder->dropped_samples();
   doc["max_repulsive_N"] = r.fz_max;
   doc["max_attractive_N"] = r.fz_min;
   doc["contact_ticks"] = r.contact_ticks;

@@ -170,6 +170,21 @@ class Writer {
     if (unit != nullptr) string_attribute(set.get(), "unit", unit);
   }
 
+  // A group at the file's root.
+  H5Id group(const char* name) const {
+    const hid_t id = H5Gcreate2(file(), name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    check(id, std::string("group /") + name);
+    return H5Id(id, H5Gclose);
+  }
+
+  // The columns every group starts with: t [s] and the tick.
+  template <class R>
+  void time_columns(hid_t group, const std::vector<R>& records) const {
+    column<double>(
+        group, "t", H5T_NATIVE_DOUBLE, records, [](const R& r) { return r.t; }, "s");
+    column<std::uint64_t>(group, "tick", H5T_NATIVE_UINT64, records, [](const R& r) { return r.tick; });
+  }
+
   // One field of every record as an N dataset of `type` (T its C type).
   template <class T, class R, class Get>
   void column(hid_t group, const char* name, hid_t type, const std::vector<R>& records, Get&& get,
@@ -196,12 +211,8 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
 
   const std::size_t n = rec.samples.size();
   {
-    H5Id g(H5Gcreate2(w.file(), "samples", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    w.check(g.get(), "group /samples");
-    w.column<double>(
-        g.get(), "t", H5T_NATIVE_DOUBLE, rec.samples, [](const LoopSample& s) { return s.t; }, "s");
-    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.samples,
-                            [](const LoopSample& s) { return s.tick; });
+    const H5Id g = w.group("samples");
+    w.time_columns(g.get(), rec.samples);
     std::vector<double> mat(3 * n);
     for (const auto& v : kVectors) {
       for (std::size_t i = 0; i < n; ++i)
@@ -219,12 +230,8 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
   }
   {
     const std::size_t m = rec.events.size();
-    H5Id g(H5Gcreate2(w.file(), "events", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
-    w.check(g.get(), "group /events");
-    w.column<double>(
-        g.get(), "t", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.t; }, "s");
-    w.column<std::uint64_t>(g.get(), "tick", H5T_NATIVE_UINT64, rec.events,
-                            [](const EventRecord& e) { return e.tick; });
+    const H5Id g = w.group("events");
+    w.time_columns(g.get(), rec.events);
     w.column<std::uint32_t>(g.get(), "code", H5T_NATIVE_UINT32, rec.events,
                             [](const EventRecord& e) { return e.code; });
     w.column<double>(g.get(), "value", H5T_NATIVE_DOUBLE, rec.events, [](const EventRecord& e) { return e.value; });

@@ -63,6 +63,13 @@ const HeightMap& SurfaceFile::channel(int id) const {
   throw InvalidParameter("channel", static_cast<double>(id), fmt::format("no such channel (the file has {})", ids));
 }
 
+SurfaceFile SurfaceFile::of_one(std::string_view format, HeightMap channel) {
+  SurfaceFile f;
+  f.format = std::string(format);
+  f.channels.push_back(std::move(channel));
+  return f;
+}
+
 std::size_t replace_non_finite(HeightMap& map, std::string_view file, std::string_view format) {
   double sum = 0.0;
   std::size_t finite = 0;

@@ -1,6 +1,7 @@
 #include "telenano/surface/processing.hpp"
 
 #include <algorithm>
+#include <tuple>
 #include <vector>
 
 #include <fmt/format.h>
@@ -8,6 +9,18 @@
 #include "telenano/core/error.hpp"
 
 namespace telenano::surface {
+namespace {
+
+// A zero map of xres x yres over xreal x yreal [xy_unit] with m's id, title,
+// offsets, units and metadata: m's samples are not copied.
+HeightMap same_header(const HeightMap& m, std::size_t xres, std::size_t yres, double xreal, double yreal) {
+  HeightMap out = make_height_map(xres, yres, xreal, yreal);
+  std::tie(out.id, out.title, out.xoff, out.yoff, out.xy_unit, out.z_unit, out.metadata) =
+      std::tie(m.id, m.title, m.xoff, m.yoff, m.xy_unit, m.z_unit, m.metadata);
+  return out;
+}
+
+}  // namespace
 
 Plane fit_plane(const HeightMap& m) {
   m.validate("height map");
@@ -80,14 +93,10 @@ HeightMap crop(const HeightMap& m, std::size_t col, std::size_t row, std::size_t
     throw InvalidParameter("crop height", static_cast<double>(height),
                            fmt::format("rows [{}, {}+height) must lie in [0, {})", row, row, m.yres));
   }
-  HeightMap out = m;
-  out.xres = width;
-  out.yres = height;
-  out.xreal = m.dx() * static_cast<double>(width);
-  out.yreal = m.dy() * static_cast<double>(height);
+  HeightMap out =
+      same_header(m, width, height, m.dx() * static_cast<double>(width), m.dy() * static_cast<double>(height));
   out.xoff = m.xoff + m.dx() * static_cast<double>(col);
   out.yoff = m.yoff + m.dy() * static_cast<double>(row);
-  out.data.resize(width * height);
   for (std::size_t r = 0; r < height; ++r) {
     std::copy_n(m.data.begin() + static_cast<std::ptrdiff_t>((row + r) * m.xres + col), width,
                 out.data.begin() + static_cast<std::ptrdiff_t>(r * width));
@@ -97,14 +106,7 @@ HeightMap crop(const HeightMap& m, std::size_t col, std::size_t row, std::size_t
 
 HeightMap resample(const HeightMap& m, std::size_t xres, std::size_t yres, Interpolation how) {
   m.validate("height map");
-  HeightMap out = make_height_map(xres, yres, m.xreal, m.yreal);
-  out.id = m.id;
-  out.title = m.title;
-  out.xoff = m.xoff;
-  out.yoff = m.yoff;
-  out.xy_unit = m.xy_unit;
-  out.z_unit = m.z_unit;
-  out.metadata = m.metadata;
+  HeightMap out = same_header(m, xres, yres, m.xreal, m.yreal);
   for (std::size_t r = 0; r < yres; ++r) {
     const double y = out.y_of_row(r);
     for (std::size_t c = 0; c < xres; ++c) out.set(r, c, sample(m, out.x_of_col(c), y, how).z);

@@ -128,10 +128,7 @@ SurfaceFile read_ascii(std::span<const std::byte> bytes, std::string_view name, 
     for (Sample& v : m.data) v = static_cast<Sample>(v * uz.factor);
   }
   replace_non_finite(m, name, kAsciiFormat);
-  SurfaceFile out;
-  out.format = std::string(kAsciiFormat);
-  out.channels.push_back(std::move(m));
-  return out;
+  return SurfaceFile::of_one(kAsciiFormat, std::move(m));
 }
 
 SurfaceFile read_ascii_file(const std::filesystem::path& path, const AsciiOptions& options) {

@@ -163,10 +163,7 @@ SurfaceFile read_png(std::span<const std::byte> bytes, std::string_view name, co
     }
   }
   m.metadata.emplace_back("bit depth", std::to_string(img.bit_depth));
-  SurfaceFile out;
-  out.format = std::string(kPngFormat);
-  out.channels.push_back(std::move(m));
-  return out;
+  return SurfaceFile::of_one(kPngFormat, std::move(m));
 }
 
 SurfaceFile read_png_file(const std::filesystem::path& path, const PngScale& scale) {

@@ -35,8 +35,9 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
   const auto gsf = dir / "bench.gsf", gwy = dir / "bench.gwy";
   write_gsf_file(gsf, map);
   write_gwy_file(gwy, std::span(&map, 1));
-  const double gsf_bytes = static_cast<double>(std::filesystem::file_size(gsf));
-  const double gwy_bytes = static_cast<double>(std::filesystem::file_size(gwy));
+  SurfaceBenchFigures f;
+  f.gsf_bytes = static_cast<double>(std::filesystem::file_size(gsf));
+  f.gwy_bytes = static_cast<double>(std::filesystem::file_size(gwy));
 
   // Warm the page cache, then time whole reads (open, map, convert, free).
   do_not_optimize(read_gsf_file(gsf).channels.front().data[0]);
@@ -45,7 +46,7 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
   // block of its own (interleaved with the reads it would pay for their
   // dirty lines and run slower: a weaker baseline), before and after the
   // reads; the faster of the two medians is the baseline.
-  const auto bytes = static_cast<std::size_t>(gsf_bytes);
+  const auto bytes = static_cast<std::size_t>(f.gsf_bytes);
   auto src = std::make_unique<char[]>(bytes), dst = std::make_unique<char[]>(bytes);
   std::memset(src.get(), 1, bytes);
   std::memset(dst.get(), 2, bytes);
@@ -58,28 +59,28 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
         9);
   };
   const double t_memcpy_before = memcpy_block();
-  const double t_gsf = median_seconds([&] { do_not_optimize(read_gsf_file(gsf).channels.front().data[7]); }, 9);
+  f.t_gsf = median_seconds([&] { do_not_optimize(read_gsf_file(gsf).channels.front().data[7]); }, 9);
   // Reloading into a map that already has its (touched) storage: a separate
   // figure, not the goal's.
   HeightMap reused;
   read_gsf_file_into(gsf, reused);
-  const double t_reuse = median_seconds(
+  f.t_reuse = median_seconds(
       [&] {
         read_gsf_file_into(gsf, reused);
         do_not_optimize(reused.data[7]);
       },
       9);
-  const double t_gwy = median_seconds([&] { do_not_optimize(read_gwy_file(gwy).channels.front().data[7]); }, 7);
-  const double t_memcpy = std::min(t_memcpy_before, memcpy_block());
+  f.t_gwy = median_seconds([&] { do_not_optimize(read_gwy_file(gwy).channels.front().data[7]); }, 7);
+  f.t_memcpy = std::min(t_memcpy_before, memcpy_block());
   // Fresh memory on both sides: no kept block, and a memcpy into a block
   // of the map's size just allocated (the same huge-page storage).
-  const double t_gsf_fresh = median_seconds(
+  f.t_gsf_fresh = median_seconds(
       [&] {
         detail::release_kept_samples();
         do_not_optimize(read_gsf_file(gsf).channels.front().data[7]);
       },
       7);
-  const double t_memcpy_fresh = median_seconds(
+  f.t_memcpy_fresh = median_seconds(
       [&] {
         detail::release_kept_samples();
         HeightData fresh(bytes / sizeof(Sample));
@@ -109,23 +110,11 @@ SurfaceBenchFigures bench_surface_io(std::size_t n) {
         },
         1u << 20);
   };
-  const double ns = time_points(points(std::min(1e-6, 0.7 * map.xreal), std::min(1e-6, 0.7 * map.yreal)));
-  const double ns_cold = time_points(points(0.7 * map.xreal, 0.7 * map.yreal));
+  f.sample_bilinear_ns = time_points(points(std::min(1e-6, 0.7 * map.xreal), std::min(1e-6, 0.7 * map.yreal)));
+  f.sample_bilinear_cold_ns = time_points(points(0.7 * map.xreal, 0.7 * map.yreal));
 
   std::error_code ec;
   std::filesystem::remove_all(dir, ec);
-
-  SurfaceBenchFigures f;
-  f.gsf_bytes = gsf_bytes;
-  f.gwy_bytes = gwy_bytes;
-  f.t_gsf = t_gsf;
-  f.t_reuse = t_reuse;
-  f.t_gwy = t_gwy;
-  f.t_memcpy = t_memcpy;
-  f.t_gsf_fresh = t_gsf_fresh;
-  f.t_memcpy_fresh = t_memcpy_fresh;
-  f.sample_bilinear_ns = ns;
-  f.sample_bilinear_cold_ns = ns_cold;
   return f;
 }
 

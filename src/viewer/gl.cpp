@@ -1,6 +1,7 @@
 #include "gl.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -21,18 +22,26 @@ const char* error_name(GLenum e) {
   }
 }
 
+// Empty when a shader compiled or a program linked (status: GL_COMPILE_STATUS
+// or GL_LINK_STATUS); otherwise its info log, and the object is deleted.
+template <class GetIv, class GetLog, class Delete>
+std::optional<std::string> failure_log(GLuint object, GLenum status, GetIv get_iv, GetLog get_log, Delete remove) {
+  GLint ok = 0;
+  get_iv(object, status, &ok);
+  if (ok != GL_FALSE) return std::nullopt;
+  char log[2048] = {};
+  get_log(object, sizeof log, nullptr, log);
+  remove(object);
+  return std::string(log);
+}
+
 GLuint compile(std::string_view name, GLenum stage, std::span<const char* const> pieces) {
   const GLuint s = glCreateShader(stage);
   glShaderSource(s, static_cast<GLsizei>(pieces.size()), pieces.data(), nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    char log[2048] = {};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
+  if (const auto log = failure_log(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader)) {
     throw Error(fmt::format("OpenGL: shader '{}' ({}) does not compile: {}", name,
-                            stage == GL_VERTEX_SHADER ? "vertex" : "fragment", log));
+                            stage == GL_VERTEX_SHADER ? "vertex" : "fragment", *log));
   }
   return s;
 }
@@ -67,13 +76,8 @@ GLuint make_program(const ProgramSource& source) {
   glLinkProgram(p);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (ok == GL_FALSE) {
-    char log[2048] = {};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw Error(fmt::format("OpenGL: program '{}' does not link: {}", source.name, log));
+  if (const auto log = failure_log(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram)) {
+    throw Error(fmt::format("OpenGL: program '{}' does not link: {}", source.name, *log));
   }
   return p;
 }

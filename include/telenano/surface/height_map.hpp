@@ -89,6 +89,9 @@ struct SurfaceFile {
 
   // The channel with this id; throws InvalidParameter ("channel") if absent.
   const HeightMap& channel(int id) const;
+
+  // A file of this one channel, as the single-channel formats read.
+  static SurfaceFile of_one(std::string_view format, HeightMap channel);
 };
 
 // Replaces NaN and infinite samples by the mean of the finite ones (Gwyddion
