@@ -126,7 +126,10 @@ void run_master(const MasterOptions& o) {
       log.poll();
     }
   }
-  // The link as the session left it (before the announced end and its silence).
+  // The link as the session left it, its last command written, before the
+  // announced end and its silence.
+  s.stop();
+  (void)station.remote().wait_sent(0.1);
   const net::LinkSnapshot link = station.remote().link().snapshot();
   station.stop();
   if (recorder) runtime::stop_recording(s, *recorder);

@@ -94,6 +94,7 @@ void RemoteSlave::command(const control::StageCommand& cmd) noexcept {
   o.count = ++produced_;
   o.produced_ns = monotonic_ns();
   outgoing_.publish();
+  given_.store(produced_, std::memory_order_release);
 }
 
 const slave::SlaveStatus& RemoteSlave::step(double dt) noexcept {
@@ -125,6 +126,15 @@ void RemoteSlave::request_stop() {
 void RemoteSlave::release() {
   monitor_.expect_end();
   if (!requests_.push(RequestCode::kRelease)) throw Error("net: request queue full (release)");
+}
+
+bool RemoteSlave::wait_sent(double timeout) const {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout);
+  while (written_.load(std::memory_order_acquire) < given_.load(std::memory_order_acquire)) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  return true;
 }
 
 void RemoteSlave::on_state() noexcept {
@@ -191,6 +201,7 @@ void RemoteSlave::run() noexcept {
       (void)command_writer_->write(m);
       monitor_.on_sent();
       send_delay_.record(m.link.sent_ns - o.produced_ns);
+      written_.store(last_count, std::memory_order_release);
     }
     RequestCode code;
     while (requests_.pop(code)) {

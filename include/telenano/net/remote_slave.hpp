@@ -82,6 +82,10 @@ class RemoteSlave final : public slave::Slave {
   // Setup: tells the station this master ends its session (reliable
   // request), so neither side counts the silence that follows as a link loss.
   void release();
+  // Setup, once the haptic thread has stopped calling command(): waits up to
+  // `timeout` [s] until the network thread wrote the last command given (or
+  // a newer one superseded it). False if it had not by then.
+  bool wait_sent(double timeout) const;
 
   // Haptic thread: the newest state taken by step(), with the station's counters.
   const StateMessage& last_state() const noexcept { return state_; }
@@ -136,6 +140,8 @@ class RemoteSlave final : public slave::Slave {
   std::atomic<bool> have_state_{false};
 
   std::atomic<std::uint64_t> superseded_{0};
+  std::atomic<std::uint64_t> given_{0};    // count of the newest command() (haptic thread)
+  std::atomic<std::uint64_t> written_{0};  // count of the newest command written (network thread)
   std::atomic<std::uint64_t> holding_states_{0};
   runtime::DurationHistogram send_delay_;
   StationConfigMessage station_;
