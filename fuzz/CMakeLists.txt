@@ -1,4 +1,4 @@
-# libFuzzer targets, one per reader (built with -DTELENANO_FUZZ=ON and
+# libFuzzer targets, one per reader and one for scene files (built with -DTELENANO_FUZZ=ON and
 # CMAKE_CXX_COMPILER=clang++; the options add fuzzer-no-link + ASan/UBSan to
 # everything, each fuzz executable links the libFuzzer main). make_corpus
 # writes a small seed corpus from our own writers and fixtures.
@@ -7,6 +7,9 @@ foreach(_r gwy gsf nanoscope sxm ascii png)
   target_link_libraries(fuzz_${_r} PRIVATE telenano::surface telenano_options)
   target_link_options(fuzz_${_r} PRIVATE -fsanitize=fuzzer)
 endforeach()
+add_executable(fuzz_scene scene_fuzz.cpp)
+target_link_libraries(fuzz_scene PRIVATE telenano::objects telenano_options)
+target_link_options(fuzz_scene PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_make_corpus make_corpus.cpp)
 target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests/surface)
-target_link_libraries(fuzz_make_corpus PRIVATE telenano::surface telenano_options fmt::fmt)
+target_link_libraries(fuzz_make_corpus PRIVATE telenano::surface telenano::objects telenano_options fmt::fmt)

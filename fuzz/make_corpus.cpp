@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "fixtures.hpp"
+#include "telenano/objects/scene_file.hpp"
 #include "telenano/surface/file_bytes.hpp"
 #include "telenano/surface/read_png.hpp"
 #include "telenano/surface/synthetic.hpp"
@@ -22,7 +23,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path dir = argv[1];
-  for (const char* r : {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png"}) std::filesystem::create_directories(dir / r);
+  for (const char* r : {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "scene"})
+    std::filesystem::create_directories(dir / r);
   const surface::HeightMap maps[] = {surface::make_tips({.xres = 8, .yres = 6}),
                                      surface::make_rough({.xres = 5, .yres = 7, .seed = 2}),
                                      surface::make_steps({.xres = 3, .yres = 1})};
@@ -46,6 +48,10 @@ int main(int argc, char** argv) {
   surface::write_file_bytes(dir / "nanoscope" / "seed_1.spm", test::nanoscope_file(3, 1, 4, {1 << 20, -5, 7}));
   surface::write_file_bytes(dir / "sxm" / "seed_down.sxm", test::sxm_file(2, 2, "down", {1, 2, 3, 4}, {5, 6, 7, 8}));
   surface::write_file_bytes(dir / "sxm" / "seed_up.sxm", test::sxm_file(1, 3, "up", {1, 2, 3}, {4, 5, 6}));
+  objects::Scene scene;
+  scene.spheres.push_back({Vec3(1e-6, 1.2e-6, 0.0), 25e-9, "gold"});
+  scene.rods.push_back({Vec3(0.4e-6, 0.5e-6, 0.0), Vec3(0.9e-6, 0.5e-6, 0.0), 1e-9, "cnt"});
+  surface::write_file_bytes(dir / "scene" / "seed_0.toml", test::to_bytes(objects::format_scene(scene)));
   std::cout << "seed corpus written to " << dir.string() << "\n";
   return 0;
 }

@@ -38,7 +38,23 @@ namespace {
 //         (e.g. Khan et al., Mater. Lett. 59 (2005)); 290 GPa taken here.
 // [GraA]  Graphite Hamaker constant ~2.4e-19 J across vacuum (Lifshitz estimates,
 //         cf. Dagastine et al., J. Colloid Interface Sci. 231 (2000)); approximate.
-constexpr std::array<Material, 7> kMaterials{{
+// Objects (docs/objects.md; ../shared notes, section A):
+// [Mu]    Nanoscale friction coefficients in air, ranges from the AFM pushing
+//         literature (Au 0.2-0.5, polystyrene 0.3-0.6, SiO2 0.05-0.3, HOPG
+//         ~0.01); the middle of each range is taken. Unverified against one
+//         source: a scene that needs a measured value sets its own material.
+// [Ruo]   Outer-shell tensile test of a multiwalled nanotube (Ruoff group;
+//         M.-F. Yu et al., Science 287 (2000) 637): E = 1.1 TPa, strength
+//         11-63 GPa, 6.3 % failure strain; E = 1 TPa taken (the usual
+//         round value). Wall 0.34 nm: the graphite interlayer spacing, the
+//         convention for a shell's thickness. Density of multiwalled tubes
+//         ~2100 kg/m^3 (approximate); nu 0.2 (graphite in-plane, approximate).
+//         Friction 0.1 on oxide substrates is an estimate inside the [Mu]
+//         range for SiO2, not a measurement (tubes on graphite roll instead,
+//         Falvo et al., Nature 397 (1999) 236).
+// [Sto]   Stober silica colloids: taken as fused silica [Fused, Ber97]; their
+//         density (~2000 kg/m^3) and modulus are somewhat lower.
+constexpr std::array<Material, 11> kMaterials{{
     {"Si", "single-crystal silicon, [110] direction [Hop10, Pet82, Isr11, CRC]", 169e9, 0.28, 2329.0, 1.9e-19, 7.0e9},
     {"Si3N4", "silicon nitride film, as on AFM probes [SiN, Pet82, Ber97, CRC]", 290e9, 0.27, 3170.0, 1.7e-19, 14.0e9},
     {"SiO2", "fused silica / thermal oxide [Fused, Pet82, Ber97]", 72.7e9, 0.16, 2201.0, 6.5e-20, 8.4e9},
@@ -48,6 +64,12 @@ constexpr std::array<Material, 7> kMaterials{{
      2.4e-19, std::nullopt},
     {"Au", "polycrystalline gold [CRC, Isr11]", 79e9, 0.42, 19300.0, 4.0e-19, std::nullopt},
     {"polystyrene", "glassy polystyrene [PS, Isr11, CRC]", 3.2e9, 0.34, 1050.0, 6.5e-20, std::nullopt},
+    {"gold", "gold colloid nanoparticles, as bulk gold [CRC, Isr11, Mu]", 79e9, 0.42, 19300.0, 4.0e-19, std::nullopt,
+     0.35},
+    {"latex", "polystyrene latex spheres [PS, Isr11, CRC, Mu]", 3.2e9, 0.34, 1050.0, 6.5e-20, std::nullopt, 0.45},
+    {"silica", "silica colloid (Stober), as fused silica [Sto, Fused, Ber97, Mu]", 72.7e9, 0.16, 2201.0, 6.5e-20, 8.4e9,
+     0.175},
+    {"cnt", "multiwalled carbon nanotube [Ruo, GraA]", 1.0e12, 0.2, 2100.0, 2.4e-19, 63e9, 0.1, 0.063, 0.34e-9},
 }};
 
 }  // namespace

@@ -20,6 +20,10 @@ struct Material {
   double density;                        // rho [kg/m^3]
   double hamaker;                        // Hamaker constant across vacuum/air, same material both sides [J]
   std::optional<double> yield_strength;  // Sy [Pa] (brittle materials: fracture strength)
+  // What objects made of it need (docs/objects.md):
+  std::optional<double> friction;         // sliding friction on a substrate, nanoscale, ambient [-]
+  std::optional<double> breaking_strain;  // tensile strain at fracture [-]
+  std::optional<double> wall_thickness;   // a tube's wall [m]; none: a solid rod
 
   ElasticBody elastic() const noexcept { return {youngs_modulus, poisson}; }
 };
