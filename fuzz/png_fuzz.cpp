@@ -9,8 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const auto f = telenano::surface::read_png(std::as_bytes(std::span(data, size)), "fuzz.png",
-                                               {.xreal = 1e-6, .zmax = 1e-8});
+    const auto f =
+        telenano::surface::read_png(std::as_bytes(std::span(data, size)), "fuzz.png", {.xreal = 1e-6, .zmax = 1e-8});
     for (const auto& c : f.channels) c.validate("fuzzed channel");
   } catch (const telenano::Error&) {
   }

@@ -65,18 +65,26 @@ double resting_centre_z(const surface::HeightMap& m, double x, double y, double 
 }
 
 // Closest distance between segments p0..p1 and q0..q1 [m] (a point is a
-// segment of length 0), by minimising over the segments' parameters.
+// segment of length 0): the parameters s of p and t of q that minimise
+// |p(s) - q(t)|, each clamped to [0, 1] in turn.
 double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept {
   const Vec3 u = p1 - p0, v = q1 - q0, w = p0 - q0;
   const double a = u.squaredNorm(), b = u.dot(v), c = v.squaredNorm(), d = u.dot(w), e = v.dot(w);
-  const double denom = a * c - b * b;
   double s = 0.0, t = 0.0;
-  // Parallel (or degenerate) segments: any s will do; take s = 0.
-  if (a > 0.0 && denom > 1e-12 * a * c) s = std::clamp((b * e - c * d) / denom, 0.0, 1.0);
-  t = c > 0.0 ? (b * s + e) / c : 0.0;
-  if (t < 0.0 || t > 1.0) {
-    t = std::clamp(t, 0.0, 1.0);
-    s = a > 0.0 ? std::clamp((b * t - d) / a, 0.0, 1.0) : 0.0;
+  if (a == 0.0 && c == 0.0) return w.norm();
+  if (a == 0.0) {
+    t = std::clamp(e / c, 0.0, 1.0);
+  } else if (c == 0.0) {
+    s = std::clamp(-d / a, 0.0, 1.0);
+  } else {
+    // Parallel segments (denom ~ 0): any s will do; start from s = 0.
+    const double denom = a * c - b * b;
+    if (denom > 1e-12 * a * c) s = std::clamp((b * e - c * d) / denom, 0.0, 1.0);
+    t = (b * s + e) / c;
+    if (t < 0.0 || t > 1.0) {
+      t = std::clamp(t, 0.0, 1.0);
+      s = std::clamp((b * t - d) / a, 0.0, 1.0);
+    }
   }
   return (w + s * u - t * v).norm();
 }
@@ -111,14 +119,16 @@ void validate(const Scene& scene, const SceneArea& area, std::string_view where)
     check_point(where, name, "x1", "y1", r.end1_S, area);
     const double length = (r.end1_S - r.end0_S).head<2>().norm();
     if (!(length > 2.0 * r.radius))
-      fail(where, name, "x1", r.end1_S.x(), fmt::format("the rod must be longer than its diameter, {:g} m", 2 * r.radius));
+      fail(where, name, "x1", r.end1_S.x(),
+           fmt::format("the rod must be longer than its diameter, {:g} m", 2 * r.radius));
     check_material(where, name, r.material);
   }
 }
 
 void rest_on(Scene& scene, const surface::HeightMap& substrate, std::string_view where) {
   substrate.validate("substrate");
-  for (Sphere& s : scene.spheres) s.centre_S.z() = resting_centre_z(substrate, s.centre_S.x(), s.centre_S.y(), s.radius);
+  for (Sphere& s : scene.spheres)
+    s.centre_S.z() = resting_centre_z(substrate, s.centre_S.x(), s.centre_S.y(), s.radius);
   for (Rod& r : scene.rods) {
     r.end0_S.z() = resting_centre_z(substrate, r.end0_S.x(), r.end0_S.y(), r.radius);
     r.end1_S.z() = resting_centre_z(substrate, r.end1_S.x(), r.end1_S.y(), r.radius);
@@ -146,9 +156,9 @@ void rest_on(Scene& scene, const surface::HeightMap& substrate, std::string_view
       const Body& q = bodies[order[l]];
       const double gap = segment_distance(p.a, p.b, q.a, q.b) - p.radius - q.radius;
       if (gap < -kOverlapTolerance * std::min(p.radius, q.radius)) {
-        throw InvalidParameter(fmt::format("{}: {}", where, p.name), -gap,
-                               fmt::format("overlaps {} by this much [m]; objects may touch, not interpenetrate",
-                                           q.name));
+        throw InvalidParameter(
+            fmt::format("{}: {}", where, p.name), -gap,
+            fmt::format("overlaps {} by this much [m]; objects may touch, not interpenetrate", q.name));
       }
     }
   }

@@ -71,10 +71,17 @@ const toml::array* array_of(const toml::table& root, std::string_view kind, cons
   if (n == nullptr) return nullptr;
   const toml::array* a = n->as_array();
   if (a == nullptr || !a->is_array_of_tables())
-    throw FormatError(file, kFormat,
-                      fmt::format("'{}' must be an array of tables, [[{}]] (line {})", kind, kind,
-                                  n->source().begin.line));
+    throw FormatError(
+        file, kFormat,
+        fmt::format("'{}' must be an array of tables, [[{}]] (line {})", kind, kind, n->source().begin.line));
   return a;
+}
+
+// The i-th table of an array checked by array_of().
+const toml::table& table_at(const toml::array& a, std::size_t i, const std::string& file) {
+  const toml::table* t = a.get_as<toml::table>(i);
+  if (t == nullptr) throw FormatError(file, kFormat, fmt::format("entry {} is not a table", i + 1));
+  return *t;
 }
 
 }  // namespace
@@ -95,7 +102,7 @@ Scene parse_scene(std::string_view text, const std::string& name) {
   Scene s;
   if (const toml::array* spheres = array_of(root, "sphere", name)) {
     for (std::size_t i = 0; i < spheres->size(); ++i) {
-      const ObjectReader r(*spheres->get(i)->as_table(), name, object_name("sphere", i, spheres->size()));
+      const ObjectReader r(table_at(*spheres, i, name), name, object_name("sphere", i, spheres->size()));
       r.only({"x", "y", "radius", "material"});
       Sphere o;
       o.centre_S = Vec3(r.number("x"), r.number("y"), 0.0);
@@ -106,7 +113,7 @@ Scene parse_scene(std::string_view text, const std::string& name) {
   }
   if (const toml::array* rods = array_of(root, "rod", name)) {
     for (std::size_t i = 0; i < rods->size(); ++i) {
-      const ObjectReader r(*rods->get(i)->as_table(), name, object_name("rod", i, rods->size()));
+      const ObjectReader r(table_at(*rods, i, name), name, object_name("rod", i, rods->size()));
       r.only({"x0", "y0", "x1", "y1", "radius", "material"});
       Rod o;
       o.end0_S = Vec3(r.number("x0"), r.number("y0"), 0.0);

@@ -54,8 +54,9 @@ TEST(SceneFile, TheExampleReadsAsWritten) {
   EXPECT_EQ(s.rods[0].material, "cnt");
   EXPECT_TRUE(parse_scene("", "empty.toml").empty());
   // Integers are numbers too.
-  EXPECT_DOUBLE_EQ(parse_scene("[[sphere]]\nx = 1\ny = 0\nradius = 1\nmaterial = \"latex\"\n", "i.toml").spheres[0].centre_S.x(),
-                   1.0);
+  EXPECT_DOUBLE_EQ(
+      parse_scene("[[sphere]]\nx = 1\ny = 0\nradius = 1\nmaterial = \"latex\"\n", "i.toml").spheres[0].centre_S.x(),
+      1.0);
 }
 
 TEST(SceneFile, WrittenAndReadBackIsTheSameSceneBitForBit) {

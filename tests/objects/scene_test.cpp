@@ -89,6 +89,13 @@ TEST(Scene, TouchingObjectsAreValidInterpenetratingOnesAreNot) {
   across.spheres = {sphere(0.6e-6, 0.5e-6, 25e-9)};
   across.rods = {rod(0.4e-6, 0.5e-6, 0.9e-6, 0.5e-6, 1e-9)};
   EXPECT_NE(error_of([&] { rest_on(across, flat(), "s.toml"); }).find("rod 1 of 1"), std::string::npos);
+  // Beyond the rod's end its cap counts: 5 nm past it the sphere (centre
+  // 24 nm above the rod's axis) is 24.5 nm from the end, under the 26 nm of
+  // both radii; 30 nm past it, 38.4 nm.
+  across.spheres[0].centre_S.x() = 0.9e-6 + 5e-9;
+  EXPECT_NE(error_of([&] { rest_on(across, flat(), "s.toml"); }).find("overlaps"), std::string::npos);
+  across.spheres[0].centre_S.x() = 0.9e-6 + 30e-9;
+  EXPECT_NO_THROW(rest_on(across, flat(), "s.toml"));
   // Two crossing rods.
   Scene crossing;
   crossing.rods = {rod(0.4e-6, 0.5e-6, 0.9e-6, 0.5e-6, 1e-9), rod(0.6e-6, 0.3e-6, 0.6e-6, 0.8e-6, 1e-9)};
