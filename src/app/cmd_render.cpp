@@ -15,8 +15,10 @@
 #include "telenano/core/error.hpp"
 #include "telenano/deformation/contact_dent.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
+#include "telenano/objects/scene_file.hpp"
 #include "telenano/surface/closest_point.hpp"
 #include "telenano/surface/sampling.hpp"
+#include "telenano/viewer/object_glyphs.hpp"
 #include "telenano/viewer/still.hpp"
 #include "telenano/viewer/surface_source.hpp"
 
@@ -27,6 +29,7 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct RenderOptions {
   std::string surface;
+  std::string objects;
   int channel = -1;
   std::string level = "none";
   std::string view = "3d";
@@ -94,6 +97,8 @@ void run_render(const RenderOptions& o) {
     std::cerr << fmt::format("telenano: warning: {}: {} non-finite samples were replaced by the mean\n", o.surface,
                              replaced);
 
+  if (!o.objects.empty()) scene.objects = viewer::object_glyphs(objects::load_scene_on(o.objects, map));
+
   scene.tip.show = !o.tip.empty();
   if (scene.tip.show) {
     const auto p = parse_numbers<3>("--tip", o.tip, ',', "must be X,Y,Z in metres (frame S, origin bottom-left)");
@@ -132,7 +137,8 @@ void run_render(const RenderOptions& o) {
   still.height = static_cast<int>(h);
   still.samples = o.samples;
   still.overlay = !o.no_overlay;
-  still.renderer.exaggeration = o.z_scale;
+  still.renderer.exaggeration =
+      o.z_scale == 0.0 && !scene.objects.empty() ? viewer::auto_exaggeration(map, scene.objects) : o.z_scale;
   const viewer::RgbaImage image = viewer::render_still(map, scene, still);
   viewer::write_png(o.out, image);
   if (o.json) {
@@ -143,6 +149,7 @@ void run_render(const RenderOptions& o) {
                 {"palette", viewer::palette_name(scene.palette)},
                 {"in_contact", scene.tip.in_contact},
                 {"tip", {scene.tip.p_ST.x(), scene.tip.p_ST.y(), scene.tip.p_ST.z()}},
+                {"objects", scene.objects.size()},
                 {"xres", map.xres},
                 {"yres", map.yres}});
     return;
@@ -159,6 +166,8 @@ const RegisterCommand kRender("render", [](CLI::App& parent) {
   scan->add_option("--surface", o->surface, "Scan: file path[,key=value...] or synthetic:NAME[,key=value...]");
   scan->add_option("--channel", o->channel, "Channel id in the file (default: the first)");
   scan->add_option("--level", o->level, "Levelling: none, plane, lines (default none)");
+  scan->add_option("--objects", o->objects,
+                   "Scene file (TOML) of spheres and rods resting on the scan (docs/objects.md)");
   scan->add_option("--dent", o->dent, "Deform the surface under the tip by this depth [m] (fuzzy dent, Hertz radius)");
   auto* tip = cmd->add_option_group("Tip", "The tip ball");
   tip->add_option("--tip", o->tip, "Tip apex X,Y,Z in frame S [m] (origin bottom-left of the scan)");
@@ -181,7 +190,8 @@ const RegisterCommand kRender("render", [](CLI::App& parent) {
   image->add_option("--samples", o->samples, "Multisampling: 0 or 2..8 (default 4)");
   image->add_flag("--no-overlay", o->no_overlay, "Leave out axes, colour bar and text");
   image->add_option("--out", o->out, "PNG file to write");
-  image->add_flag("--json", o->json, "Print JSON {out, width, height, view, palette, in_contact, tip, xres, yres}");
+  image->add_flag("--json", o->json,
+                  "Print JSON {out, width, height, view, palette, in_contact, tip, objects, xres, yres}");
   cmd->callback([o] { run_render(*o); });
 });
 

@@ -138,6 +138,13 @@ Scene load_scene(const std::filesystem::path& path) {
   return parse_scene(text.str(), path.string());
 }
 
+Scene load_scene_on(const std::filesystem::path& path, const surface::HeightMap& substrate) {
+  Scene s = load_scene(path);
+  validate(s, area_of(substrate), path.string());
+  rest_on(s, substrate, path.string());
+  return s;
+}
+
 std::string format_scene(const Scene& scene) {
   // A material as a TOML string, escaped as toml++ writes it.
   const auto quoted = [](const std::string& text) {

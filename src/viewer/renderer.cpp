@@ -10,6 +10,7 @@
 #include "gl.hpp"
 #include "height_texture.hpp"
 #include "image_quad.hpp"
+#include "object_markers.hpp"
 #include "surface_grid.hpp"
 #include "telenano/core/error.hpp"
 #include "tip_markers.hpp"
@@ -21,6 +22,7 @@ struct Renderer::Gl {
   FullMesh full;
   ImageQuad image;
   TipMarkers markers;
+  ObjectMarkers objects;
   HeightTexture height;
   gl::Texture palette = gl::make_texture();
   std::optional<Palette> palette_loaded;
@@ -174,6 +176,8 @@ void Renderer::draw(const Scene& scene, int width, int height) {
       stats_.triangles = gl_->grid.draw(ctx, stats_.grid);
     }
   }
+
+  gl_->objects.draw(ctx, scene.objects, scene.view == ViewMode::kImage2d);
 
   if (scene.tip.show && scene.tip.p_ST.allFinite()) {
     const Vec3 ball_G = ball_centre_G(frame_, scene.tip.p_ST);

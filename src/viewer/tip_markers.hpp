@@ -4,6 +4,7 @@
 #pragma once
 
 #include "draw_context.hpp"
+#include "glyph_mesh.hpp"
 #include "telenano/viewer/palette.hpp"
 #include "telenano/viewer/tip_glyphs.hpp"
 
@@ -24,17 +25,10 @@ class TipMarkers {
   void draw_lines(const DrawContext& ctx, const TipLines& lines);
 
  private:
-  struct Mesh {
-    gl::VertexArray vao;
-    gl::Buffer vertices;
-    GLsizei count = 0;
-  };
-  void draw_mesh(const DrawContext& ctx, const Mesh& mesh, const Eigen::Matrix4f& model, const float* colour);
-
   gl::Program lit_;
   gl::Program dotted_;
-  Mesh sphere_;
-  Mesh cone_;
+  GlyphMesh sphere_;
+  GlyphMesh cone_;
   gl::VertexArray line_vao_;
   gl::Buffer line_vertices_;
 };

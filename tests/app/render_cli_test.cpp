@@ -31,13 +31,13 @@ std::pair<std::uint32_t, std::uint32_t> png_size(const std::filesystem::path& p)
 
 // A render that failed because the machine has no EGL device: fail under
 // CI, skip with the reason elsewhere.
-#define SKIP_WITHOUT_EGL(result)                                                      \
-  if ((result).exit_code == 2 && (result).err.find("EGL:") != std::string::npos) {    \
-    if (telenano::test::running_in_ci()) {                                            \
-      FAIL() << (result).err;                                                         \
-    } else {                                                                          \
-      GTEST_SKIP() << "no headless OpenGL context: " << (result).err;                 \
-    }                                                                                 \
+#define SKIP_WITHOUT_EGL(result)                                                   \
+  if ((result).exit_code == 2 && (result).err.find("EGL:") != std::string::npos) { \
+    if (telenano::test::running_in_ci()) {                                         \
+      FAIL() << (result).err;                                                      \
+    } else {                                                                       \
+      GTEST_SKIP() << "no headless OpenGL context: " << (result).err;              \
+    }                                                                              \
   }
 
 TEST(RenderCli, WritesAPngOfTheAskedSizeInBothViews) {
@@ -60,8 +60,17 @@ TEST(RenderCli, WritesAPngOfTheAskedSizeInBothViews) {
 TEST(RenderCli, ContactIsDetectedFromTheTipSphereOrForced) {
   const auto out = temp_path("contact.png");
   auto contact = [&](std::vector<std::string> extra) {
-    std::vector<std::string> args{"render", "--surface", "synthetic:tips,xres=64,yres=64", "--tip", "4.5e-6,4.5e-6,0.3e-6",
-                                  "--out", out.string(), "--size", "64x48", "--no-overlay", "--json"};
+    std::vector<std::string> args{"render",
+                                  "--surface",
+                                  "synthetic:tips,xres=64,yres=64",
+                                  "--tip",
+                                  "4.5e-6,4.5e-6,0.3e-6",
+                                  "--out",
+                                  out.string(),
+                                  "--size",
+                                  "64x48",
+                                  "--no-overlay",
+                                  "--json"};
     args.insert(args.end(), extra.begin(), extra.end());
     return run_cli(TELENANO_EXE, args);
   };
@@ -77,13 +86,13 @@ TEST(RenderCli, ContactIsDetectedFromTheTipSphereOrForced) {
 
 TEST(RenderCli, TheTipCanBePlacedAboveTheSurfaceAndDentIt) {
   const auto out = temp_path("dent.png");
-  const CliResult r = run_cli(TELENANO_EXE, {"render", "--surface", "synthetic:rough,xres=64,yres=64", "--tip", "5e-7,5e-7,-1e-9",
-                                             "--tip-above-surface", "--dent", "1e-9", "--force", "0,0,3e-8", "--out",
-                                             out.string(), "--size", "64x48", "--json"});
+  const CliResult r = run_cli(TELENANO_EXE, {"render", "--surface", "synthetic:rough,xres=64,yres=64", "--tip",
+                                             "5e-7,5e-7,-1e-9", "--tip-above-surface", "--dent", "1e-9", "--force",
+                                             "0,0,3e-8", "--out", out.string(), "--size", "64x48", "--json"});
   SKIP_WITHOUT_EGL(r);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
-  EXPECT_EQ(doc["in_contact"], true);  // 1 nm into the surface
+  EXPECT_EQ(doc["in_contact"], true);                      // 1 nm into the surface
   EXPECT_LT(std::abs(doc["tip"][2].get<double>()), 5e-9);  // the rough surface is about 1 nm high
   std::filesystem::remove(out);
 }
@@ -138,8 +147,9 @@ TEST(RenderCli, ReplacedNaNsAreReported) {
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "holes.txt") << "1e-9 nan\n2e-9 3e-9\n";
   const auto out = dir / "o.png";
-  const CliResult r = run_cli(TELENANO_EXE, {"render", "--surface", (dir / "holes.txt").string() + ",xreal=1e-6,yreal=1e-6",
-                                             "--out", out.string(), "--size", "64x48"});
+  const CliResult r =
+      run_cli(TELENANO_EXE, {"render", "--surface", (dir / "holes.txt").string() + ",xreal=1e-6,yreal=1e-6", "--out",
+                             out.string(), "--size", "64x48"});
   SKIP_WITHOUT_EGL(r);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("1 non-finite samples were replaced by the mean"), std::string::npos) << r.err;
@@ -156,6 +166,55 @@ TEST(RenderCli, BenchPrintsExactlyTheIssueKeys) {
     ASSERT_TRUE(doc.contains(key)) << key;
     EXPECT_GT(doc[key].get<double>(), 0.0) << key;
   }
+}
+
+// A scene file with these objects' lines, written for one test.
+std::filesystem::path scene_file(const std::string& name, const std::string& text) {
+  const auto path = temp_path(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+TEST(RenderCli, ObjectsFromASceneFileAreDrawnAndBadOnesNamed) {
+  const std::string sphere = "[[sphere]]\nx = 4e-7\ny = 5e-7\nradius = 25e-9\nmaterial = \"gold\"\n";
+  const std::string rod = "[[rod]]\nx0 = 2e-7\ny0 = 2e-7\nx1 = 8e-7\ny1 = 3e-7\nradius = 8e-9\nmaterial = \"cnt\"\n";
+  const auto good = scene_file("good.toml", sphere + rod);
+  const auto out = temp_path("objects.png");
+  const std::vector<std::string> base = {"render",     "--surface", "synthetic:rough,xres=64,yres=64",
+                                         "--size",     "160x120",   "--out",
+                                         out.string(), "--json",    "--objects"};
+  CliResult r = run_cli(TELENANO_EXE, [&] {
+    auto a = base;
+    a.push_back(good.string());
+    return a;
+  }());
+  SKIP_WITHOUT_EGL(r);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["objects"], 2);
+  EXPECT_EQ(png_size(out), (std::pair<std::uint32_t, std::uint32_t>{160, 120}));
+
+  // Overlapping, off the 1 um scan, a bad material, a misspelt key: exit 2,
+  // the file, the object and the key named, no picture written.
+  const std::pair<std::string, std::string> bad[] = {
+      {sphere + "[[sphere]]\nx = 4.2e-7\ny = 5e-7\nradius = 25e-9\nmaterial = \"gold\"\n", "sphere 1 of 2"},
+      {"[[sphere]]\nx = 4e-7\ny = 1.5e-6\nradius = 25e-9\nmaterial = \"gold\"\n", "sphere 1 of 1: y"},
+      {"[[sphere]]\nx = 4e-7\ny = 5e-7\nradius = 25e-9\nmaterial = \"cheese\"\n", "sphere 1 of 1: material"},
+      {"[[rod]]\nx0 = 2e-7\ny0 = 2e-7\nx1 = 8e-7\ny1 = 3e-7\nradious = 8e-9\nmaterial = \"cnt\"\n", "'radious'"},
+  };
+  int i = 0;
+  for (const auto& [text, named] : bad) {
+    std::filesystem::remove(out);
+    const auto file = scene_file("bad" + std::to_string(i++) + ".toml", text);
+    auto a = base;
+    a.push_back(file.string());
+    r = run_cli(TELENANO_EXE, a);
+    EXPECT_EQ(r.exit_code, 2) << text;
+    EXPECT_NE(r.err.find(file.string()), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << "nothing half-done: " << text;
+    std::filesystem::remove(file);
+  }
+  std::filesystem::remove(good);
 }
 
 }  // namespace

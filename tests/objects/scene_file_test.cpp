@@ -115,5 +115,20 @@ TEST(SceneFile, BadFilesAreNamedWithTheObjectAndTheKey) {
   EXPECT_THROW(load_scene(test::temp_path("no-such-scene.toml")), FileError);
 }
 
+TEST(SceneFile, LoadedOnASubstrateTheObjectsRestAndMustLieInIt) {
+  const auto path = test::temp_path("on.toml");
+  write_scene(path, parse_scene(kExample, "example.toml"));
+  const Scene s = load_scene_on(path, surface::make_height_map(100, 100, 2e-6, 2e-6));
+  EXPECT_NEAR(s.spheres[0].centre_S.z(), 25e-9, 1e-15);
+  EXPECT_NEAR(s.rods[0].end1_S.z(), 1e-9, 1e-15);
+  try {
+    (void)load_scene_on(path, surface::make_height_map(100, 100, 1e-6, 1e-6));  // y = 1.2 um is off this scan
+    FAIL();
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string() + ": sphere 1 of 1: y"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace telenano::objects

@@ -38,6 +38,37 @@ TEST(Still, RendersTheSceneAtTheAskedSize) {
   EXPECT_LT(background, 320 * 200);
 }
 
+TEST(Still, ObjectsAreDrawnWhereTheyLieInBothViews) {
+  TELENANO_REQUIRE_GL();
+  // A gray 2-D image (or gold 3-D surface) of a rough scan and one large
+  // highlighted sphere in its left half: orange pixels there, none in the
+  // right half.
+  surface::RoughParams rp;
+  rp.xres = rp.yres = 64;
+  rp.xreal = rp.yreal = 1e-6;
+  const surface::HeightMap m = surface::make_rough(rp);
+  for (ViewMode view : {ViewMode::kImage2d, ViewMode::kSurface3d}) {
+    Scene s;
+    s.view = view;
+    s.palette = Palette::kGray;
+    s.tip.show = false;
+    s.objects.push_back({Vec3(0.25e-6, 0.5e-6, 60e-9), Vec3(0.25e-6, 0.5e-6, 60e-9), 60e-9, true});
+    StillOptions o;
+    o.width = o.height = 256;
+    o.overlay = false;
+    const RgbaImage img = render_still(m, s, o);
+    int left = 0, right = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const Rgb8 c = img.at(x, y);
+        const bool orange = c.r > c.b + 100 && c.g > c.b + 30;
+        (x < img.width / 2 ? left : right) += orange ? 1 : 0;
+      }
+    EXPECT_GT(left, 50) << "the sphere, view " << static_cast<int>(view);
+    EXPECT_EQ(right, 0) << "view " << static_cast<int>(view);
+  }
+}
+
 TEST(Still, BadInputFailsBeforeAnyDrawing) {
   // These fail without a GL context too: the checks come first.
   surface::HeightMap flat = surface::make_height_map(8, 8, 1e-6, 1e-6);

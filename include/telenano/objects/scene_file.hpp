@@ -19,6 +19,11 @@ Scene parse_scene(std::string_view text, const std::string& name);
 // Reads and parses a scene file. Throws FileError when it cannot be read.
 Scene load_scene(const std::filesystem::path& path);
 
+// load_scene, then validate() against the substrate's area and rest_on()
+// it: the scene as it lies on that substrate, or an exception naming the
+// file, the object and the key.
+Scene load_scene_on(const std::filesystem::path& path, const surface::HeightMap& substrate);
+
 // The scene as a scene file's text: every sphere and rod, z left out (the
 // objects rest on the substrate they are loaded with).
 std::string format_scene(const Scene& scene);

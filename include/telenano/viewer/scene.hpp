@@ -8,6 +8,8 @@
 // it, `telenano render` fills one from its flags.
 #pragma once
 
+#include <vector>
+
 #include "telenano/core/math.hpp"
 #include "telenano/viewer/camera.hpp"
 #include "telenano/viewer/palette.hpp"
@@ -32,15 +34,26 @@ struct TipMarker {
   bool in_contact = false;    // the ball is drawn red
 };
 
+// An object on the scan: a capsule around the axis a_S..b_S (a sphere when
+// a_S == b_S), in frame S [m]. A bent rod is a chain of them. Drawn lit in
+// 3-D, as its outline seen from above in 2-D.
+struct ObjectGlyph {
+  Vec3 a_S{0.0, 0.0, 0.0};
+  Vec3 b_S{0.0, 0.0, 0.0};
+  double radius = 0.0;       // [m]
+  bool highlighted = false;  // the object being pushed: drawn in its own colour
+};
+
 struct Scene {
   ViewMode view = ViewMode::kSurface3d;
   Palette palette = Palette::kGold;
   OrbitCamera camera;
   TipMarker tip;
   ForceGlyph force;
-  bool show_axes = true;        // axes with ticks in physical units, and the scale bar
-  bool show_colour_bar = true;  // palette bar with its heights in nm
-  bool show_readout = true;     // the tip position and the force components as text
+  std::vector<ObjectGlyph> objects;  // nanoparticles and rods on the scan
+  bool show_axes = true;             // axes with ticks in physical units, and the scale bar
+  bool show_colour_bar = true;       // palette bar with its heights in nm
+  bool show_readout = true;          // the tip position and the force components as text
   Rgb8 background{30, 33, 38};
 };
 
