@@ -1,16 +1,15 @@
 #include "telenano/experiment/config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/core/text_file.hpp"
 
 namespace telenano::experiment {
 
@@ -219,11 +218,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
 }
 
 ExperimentConfig load_config(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path.string(), "cannot be opened");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_config(ss.str(), path.string());
+  return parse_config(read_text_file(path), path.string());
 }
 
 }  // namespace telenano::experiment

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/core/text_file.hpp"
 
 namespace telenano::objects {
 namespace {
@@ -129,14 +130,7 @@ Scene parse_scene(std::string_view text, const std::string& name) {
   return s;
 }
 
-Scene load_scene(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw FileError(path.string(), "cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw FileError(path.string(), "cannot read the scene file");
-  return parse_scene(text.str(), path.string());
-}
+Scene load_scene(const std::filesystem::path& path) { return parse_scene(read_text_file(path), path.string()); }
 
 Scene load_scene_on(const std::filesystem::path& path, const surface::HeightMap& substrate) {
   Scene s = load_scene(path);
