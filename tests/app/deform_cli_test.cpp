@@ -85,7 +85,7 @@ TEST(DeformCli, ReportStatesItsBound) {
   const auto doc = nlohmann::json::parse(r.out);
   EXPECT_LE(doc["worst_rms_over_d0"].get<double>(), doc["bound"].get<double>());
   EXPECT_NEAR(doc["k"].get<double>(), doc["fitted_k"].get<double>(), 5e-4);
-  EXPECT_EQ(doc["rows"].size(), 35u);
+  EXPECT_EQ(doc["rows"].size(), 55u);  // every material of the table (11) at 5 loads
 }
 
 TEST(DeformCli, BenchPrintsExactlyTheIssueKeys) {
