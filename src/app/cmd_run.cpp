@@ -1,4 +1,4 @@
-// `telenano run [stack options] [--seconds S] [--record FILE] [--json]`: one
+// `telenano run [stack options] [--objects FILE] [--seconds S] [--record FILE] [--json]`: one
 // headless teleoperation session on the real-time haptic thread (scripted
 // operator, simulated hand or a replayed session driving the simulated AFM),
 // optionally recorded (`telenano export FILE --csv|--hdf5` converts it).
@@ -41,6 +41,7 @@ void run_session(const SessionRunOptions& o) {
   const runtime::LoopStats& st = s.stats();
   nlohmann::json doc = session_json(s);
   doc["components_us"] = components_us(st);
+  doc["objects"] = stack.objects().size();
   const auto recording = add_recording_json(doc, o.record, recorder.get());
   if (recording) doc["events"] = recording->events;
   if (o.json) {

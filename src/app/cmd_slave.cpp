@@ -14,6 +14,7 @@
 #include "command.hpp"
 #include "loop_stats_json.hpp"
 #include "net_options.hpp"
+#include "stack_options.hpp"
 #include "stop_signal.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/experiment/config.hpp"
@@ -24,6 +25,7 @@ namespace {
 
 struct SlaveOptions {
   std::string surface;
+  std::string objects;
   std::string config;
   int channel = -1;
   double clearance = 20e-9;
@@ -56,6 +58,7 @@ void run_slave(const SlaveOptions& o) {
   net::SlaveStationParams p;
   if (!o.config.empty()) p.stack = experiment::load_config(o.config).stack;
   p.stack.surface = o.surface;
+  if (!o.objects.empty()) p.stack.objects_file = o.objects;
   if (o.config.empty() || o.channel_opt->count() > 0) p.stack.channel = o.channel;
   if (o.config.empty() || o.clearance_opt->count() > 0) p.stack.start_clearance = o.clearance;
   if (o.config.empty() || o.seed_opt->count() > 0) p.stack.afm.seed = o.seed;
@@ -71,10 +74,10 @@ void run_slave(const SlaveOptions& o) {
   net::SlaveStation station(domain, p);
   const net::StationConfigMessage& cfg = station.config();
   std::cerr << fmt::format(
-      "slave station on DDS domain {} namespace \"{}\" ({} configuration): {} ({} x {} px), {} Hz x {} substeps, "
-      "link timeout {} ms\n",
+      "slave station on DDS domain {} namespace \"{}\" ({} configuration): {} ({} x {} px, {} objects), {} Hz x {} "
+      "substeps, link timeout {} ms\n",
       o.net.domain, o.net.ns, net::config_source(domain.params()), cfg.surface, cfg.scan_xres, cfg.scan_yres,
-      cfg.rate_hz, cfg.substeps, 1e3 * cfg.link_timeout);
+      station.objects().size(), cfg.rate_hz, cfg.substeps, 1e3 * cfg.link_timeout);
   station.start();
   Every log(o.log_interval);
   while (station.running() && !stop_signalled()) {
@@ -95,6 +98,7 @@ void run_slave(const SlaveOptions& o) {
       {"seconds", static_cast<double>(s.ticks) / cfg.rate_hz},
       {"rate_hz", cfg.rate_hz},
       {"substeps", cfg.substeps},
+      {"objects", station.objects().size()},
       {"realtime", station.realtime_granted()},
       {"missed", s.missed},
       {"tick_us", percentiles_us(ls[runtime::LoopComponent::kTick])},
@@ -132,6 +136,7 @@ const RegisterCommand kSlave("slave", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand("slave", "Run the slave station (simulated AFM) for a master over DDS");
   auto o = std::make_shared<SlaveOptions>();
   cmd->add_option("--surface", o->surface, "Scan file or synthetic:NAME[,key=value...]")->required();
+  add_objects_option(*cmd, o->objects);
   cmd->add_option("--config", o->config, "TOML configuration (configs/paper.toml keys; the flags below override it)");
   o->channel_opt =
       cmd->add_option("--channel", o->channel, "Channel id of the scan (default: the first height channel)");

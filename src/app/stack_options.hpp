@@ -15,6 +15,7 @@ namespace telenano::app {
 struct StackOptions {
   std::string surface = "synthetic:tips";
   int channel = -1;
+  std::string objects;  // scene file ("" : no objects)
   std::string device = "scripted";
   std::string device_spec = "touch";
   std::string profile = "approach-retract";
@@ -49,10 +50,16 @@ inline void add_operator_options(CLI::App& cmd, StackOptions& o, const char* dev
   cmd.add_option("--rate", o.rate, "Haptic rate [Hz], 100 .. 20000")->capture_default_str();
 }
 
+// --objects FILE: what every command that takes --surface takes beside it.
+inline void add_objects_option(CLI::App& cmd, std::string& file) {
+  cmd.add_option("--objects", file, "Scene file (TOML) of spheres and rods resting on the scan (docs/objects.md)");
+}
+
 // A whole in-process stack: the surface, the operator's side and the instrument.
 inline void add_stack_options(CLI::App& cmd, StackOptions& o) {
   cmd.add_option("--surface", o.surface, "Scan file or synthetic:NAME[,key=value...]")->capture_default_str();
   cmd.add_option("--channel", o.channel, "Channel id of the scan (default: the first height channel)");
+  add_objects_option(cmd, o.objects);
   add_operator_options(cmd, o, "virtual, scripted, hand (simulated operator) or replay");
   cmd.add_option("--clearance", o.clearance, "Tip above the surface at the start [m]")->capture_default_str();
   cmd.add_flag("--plastic", o.plastic, "Dents stay and the slave feels them (scratching, pushing)");
@@ -63,6 +70,7 @@ inline runtime::StackConfig to_stack_config(const StackOptions& o) {
   runtime::StackConfig c;
   c.surface = o.surface;
   c.channel = o.channel;
+  c.objects_file = o.objects;
   c.device = o.device;
   c.device_spec = o.device_spec;
   c.profile.name = o.profile;

@@ -146,6 +146,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
 
   r.string("surface", "spec", s.surface);
   r.integer("surface", "channel", s.channel);
+  r.string("surface", "objects", s.objects_file);
   std::string start;
   r.string("surface", "start", start);
   if (!start.empty()) s.start = start_of(start, name);

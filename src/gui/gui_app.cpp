@@ -15,6 +15,7 @@
 #include "telenano/core/error.hpp"
 #include "telenano/runtime/session_recording.hpp"
 #include "telenano/surface/write_gsf.hpp"
+#include "telenano/viewer/object_glyphs.hpp"
 #include "telenano/viewer/overlay.hpp"
 
 namespace telenano::gui {
@@ -83,6 +84,10 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
                              &plots_.y_nm, &plots_.z_nm, &plots_.master_y_mm})
     p->clear();
   last_tick_ = 0;
+  object_editor_.reset(session.objects());
+  const surface::HeightMap& scan = session.scan();
+  object_place_ = Vec3(scan.x_of_col(scan.xres / 2), scan.y_of_row(scan.yres / 2), 0.0);
+  show_objects();
   if (options_.start_session) session.start();
 }
 

@@ -1,4 +1,5 @@
-// The GUI's panels (ImGui windows): errors, surface, view, probe and
+// The GUI's panels (ImGui windows): errors, surface, objects
+// (gui_objects_panel.cpp), view, probe and
 // materials, scaling and gains, device, recording, experiments
 // (gui_experiment_panel.cpp) and the loop-time table in the left column; the
 // live plots under the 3-D view.
@@ -69,6 +70,7 @@ void GuiApp::draw_panels(int width, int height) {
     }
     ImGui::PushItemWidth(190.0f);
     if (ImGui::CollapsingHeader("Surface", ImGuiTreeNodeFlags_DefaultOpen)) panel_surface();
+    if (ImGui::CollapsingHeader("Objects")) panel_objects();
     if (ImGui::CollapsingHeader("View", ImGuiTreeNodeFlags_DefaultOpen)) panel_view();
     if (ImGui::CollapsingHeader("Probe and materials")) panel_probe();
     if (ImGui::CollapsingHeader("Scaling and gains")) panel_scaling();

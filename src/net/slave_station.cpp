@@ -57,6 +57,7 @@ SlaveStation::SlaveStation(Domain& domain, const SlaveStationParams& params)
       domain_(domain),
       session_(new_session_id()),
       scan_(runtime::load_stack_scan(params.stack, &format_)),
+      objects_(runtime::load_stack_objects(params.stack, scan_)),
       period_(1.0 / params.stack.session.rate_hz),
       validator_(
           limits_for(params, runtime::stack_afm_parameters(params.stack, runtime::stack_start(params.stack, scan_)))),

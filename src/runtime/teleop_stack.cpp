@@ -10,6 +10,7 @@
 #include "telenano/master/replay_device.hpp"
 #include "telenano/master/scripted_device.hpp"
 #include "telenano/master/simulated_hand.hpp"
+#include "telenano/objects/scene_file.hpp"
 #include "telenano/runtime/recorder_reader.hpp"
 #include "telenano/surface/load_surface.hpp"
 
@@ -88,6 +89,14 @@ surface::HeightMap load_stack_scan(const StackConfig& config, std::string* forma
   return scan;
 }
 
+objects::Scene load_stack_objects(const StackConfig& config, const surface::HeightMap& scan) {
+  if (!config.objects_file.empty()) return objects::load_scene_on(config.objects_file, scan);
+  objects::Scene scene = config.objects;
+  objects::validate(scene, objects::area_of(scan), "objects");
+  objects::rest_on(scene, scan, "objects");
+  return scene;
+}
+
 Vec3 stack_start(const StackConfig& config, const surface::HeightMap& scan) {
   if (config.start != StartPoint::kGiven) return start_point(scan, config.start);
   if (!config.start_xyz.allFinite()) throw InvalidParameter("start_xyz", "non-finite", "must be a finite point in S");
@@ -139,6 +148,7 @@ slave::SimulatedAfmParameters stack_afm_parameters(const StackConfig& config, co
 
 TeleopStack::TeleopStack(const StackConfig& config) : config_(config) {
   scan_ = load_stack_scan(config, &format_);
+  objects_ = load_stack_objects(config, scan_);
   start_ = stack_start(config, scan_);
 
   device_ = make_stack_device(config);

@@ -1,7 +1,6 @@
 // `telenano slave`, `telenano master`, `telenano watch` and `telenano bench
 // net` through the real executable: two (or more) processes on loopback DDS,
 // each test on a domain and namespace of its own.
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
@@ -15,11 +14,12 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
-#include "sanitized.hpp"
 #include "samples.hpp"
+#include "sanitized.hpp"
 
 namespace {
 
@@ -62,15 +62,19 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
 
   const auto net = net_args("touch");
   auto slave = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds", "60", "--json",
-                                                          "--log-interval", "0"} + net);
+    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds",
+                                                          "60", "--json", "--log-interval", "0"} +
+                                     net);
   });
   auto viewer = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, std::vector<std::string>{"watch", "--seconds", "9", "--interval", "0", "--json"} + net);
+    return run_cli(TELENANO_EXE,
+                   std::vector<std::string>{"watch", "--seconds", "9", "--interval", "0", "--json"} + net);
   });
   const auto rec = temp_path("net.tnrec");
-  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "scripted", "--record",
-                                                                     rec.string(), "--json", "--stop-slave"} + net);
+  const CliResult m =
+      run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "scripted", "--record",
+                                                     rec.string(), "--json", "--stop-slave"} +
+                                net);
   const CliResult s = slave.get();
   const CliResult w = viewer.get();
   std::filesystem::remove(rec);
@@ -124,8 +128,9 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
 
 TEST(NetCli, BothStationsStopCleanlyOnSigtermAndSigint) {
   const auto net = net_args("signal");
-  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--json",
-                                                                "--log-interval", "0.05"} + net);
+  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface,
+                                                                "--json", "--log-interval", "0.05"} +
+                                           net);
   // The virtual device without its GUI holds still: the run lasts until the signal.
   auto master = start_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "virtual",
                                                                  "--seconds", "60", "--json", "--log-interval", "0"} +
@@ -174,17 +179,18 @@ TEST(NetCli, TheSlaveReadsAnExperimentConfigAndItsFlagsOverrideIt) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["rate_hz"].get<double>(), 1000.0);
   std::ofstream(cfg) << "[loop]\nrate = 2000\n";  // no such key
-  r = run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--config", cfg.string()} +
-                                net_args("config3"));
+  r = run_cli(TELENANO_EXE,
+              std::vector<std::string>{"slave", "--surface", kSurface, "--config", cfg.string()} + net_args("config3"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find(cfg.string()), std::string::npos) << r.err;
   std::filesystem::remove(cfg);
 }
 
 TEST(NetCli, BenchNetPrintsTheNamedKeys) {
-  const CliResult r = run_cli(TELENANO_EXE, std::vector<std::string>{"bench", "net", "--count", "500", "--json"} +
-                                                std::vector<std::string>{"--domain", std::to_string(100 + ::getpid() % 120),
-                                                                         "--namespace", "clibench" + std::to_string(::getpid())});
+  const CliResult r =
+      run_cli(TELENANO_EXE, std::vector<std::string>{"bench", "net", "--count", "500", "--json"} +
+                                std::vector<std::string>{"--domain", std::to_string(100 + ::getpid() % 120),
+                                                         "--namespace", "clibench" + std::to_string(::getpid())});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(j["rtt_us"][k].is_number()) << k;
@@ -206,7 +212,11 @@ const char* const kXvfbRun = "/usr/bin/xvfb-run";
 std::vector<std::string> in_window(const std::vector<std::string>& args) {
   const char* asan = std::getenv("ASAN_OPTIONS");
   std::vector<std::string> all{std::string("ASAN_OPTIONS=") + (asan != nullptr ? asan : "") + ":detect_leaks=0",
-                               kXvfbRun, "-a", "-s", "-screen 0 1400x900x24", TELENANO_EXE};
+                               kXvfbRun,
+                               "-a",
+                               "-s",
+                               "-screen 0 1400x900x24",
+                               TELENANO_EXE};
   all.insert(all.end(), args.begin(), args.end());
   return all;
 }
@@ -218,15 +228,17 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
   }
   const auto net = net_args("gui");
   auto slave = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds", "60", "--json",
-                                                          "--log-interval", "0"} + net);
+    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds",
+                                                          "60", "--json", "--log-interval", "0"} +
+                                     net);
   });
   const auto shot = temp_path("master-gui.png");
   const auto rec = temp_path("master-gui.tnrec");
-  const CliResult m = run_cli("/usr/bin/env", in_window(std::vector<std::string>{"master", "--no-realtime", "--gui", "--device", "scripted",
-                                                                                 "--json", "--stop-slave", "--record",
-                                                                                 rec.string(), "--screenshot",
-                                                                                 shot.string()} + net));
+  const CliResult m = run_cli(
+      "/usr/bin/env",
+      in_window(std::vector<std::string>{"master", "--no-realtime", "--gui", "--device", "scripted", "--json",
+                                         "--stop-slave", "--record", rec.string(), "--screenshot", shot.string()} +
+                net));
   std::filesystem::remove(rec);
   const CliResult s = slave.get();
   ASSERT_EQ(m.exit_code, 0) << m.err;
@@ -255,11 +267,14 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
 
 TEST(NetCli, AViewSurfaceThatIsNotTheStationsIsRefusedNamingBoth) {
   const auto net = net_args("viewsurface");
-  auto slave = start_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--json",
-                                                                "--log-interval", "0"} + net);
+  auto slave = start_cli(
+      TELENANO_EXE,
+      std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--json", "--log-interval", "0"} + net);
   // Checked before any window opens: no display needed.
-  const CliResult m = run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--gui", "--view-surface",
-                                                                     "synthetic:tips,xres=64,yres=64"} + net);
+  const CliResult m = run_cli(
+      TELENANO_EXE,
+      std::vector<std::string>{"master", "--no-realtime", "--gui", "--view-surface", "synthetic:tips,xres=64,yres=64"} +
+          net);
   ::kill(slave.pid, SIGTERM);
   const CliResult s = finish_cli(slave);
   EXPECT_EQ(s.exit_code, 0) << s.err;
@@ -267,6 +282,31 @@ TEST(NetCli, AViewSurfaceThatIsNotTheStationsIsRefusedNamingBoth) {
   EXPECT_NE(m.err.find("synthetic:tips,xres=64,yres=64"), std::string::npos) << m.err;
   EXPECT_NE(m.err.find(kSurface), std::string::npos) << m.err;
   EXPECT_NE(m.err.find("--view-surface"), std::string::npos) << m.err;
+}
+
+TEST(NetCli, TheSlaveLoadsObjectsFromItsFlagOrItsConfigAndRefusesBadOnesNamingTheFile) {
+  const auto scene = temp_path("station-scene.toml");
+  std::ofstream(scene) << "[[sphere]]\nx = 2.0e-6\ny = 2.0e-6\nradius = 25e-9\nmaterial = \"gold\"\n"
+                          "[[rod]]\nx0 = 5e-6\ny0 = 5e-6\nx1 = 5.5e-6\ny1 = 5e-6\nradius = 1e-9\nmaterial = \"cnt\"\n";
+  const auto cfg = temp_path("station-objects.toml");
+  std::ofstream(cfg) << "[surface]\nobjects = \"" << scene.string() << "\"\n";
+  for (const auto& how :
+       {std::vector<std::string>{"--objects", scene.string()}, std::vector<std::string>{"--config", cfg.string()}}) {
+    CliResult r = run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface,
+                                                                 "--seconds", "0.2", "--json", "--log-interval", "0"} +
+                                            how + net_args("objects"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out).at("objects").get<int>(), 2) << how[0];
+  }
+  std::ofstream(scene) << "[[sphere]]\nx = 2.0e-6\ny = 2.0e-6\nradius = 25e-9\nmaterial = \"unobtainium\"\n";
+  CliResult r =
+      run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--surface", kSurface, "--objects", scene.string()} +
+                                net_args("objects2"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("material"), std::string::npos) << r.err;
+  std::filesystem::remove(scene);
+  std::filesystem::remove(cfg);
 }
 
 TEST(NetCli, BadOptionsAreRefusedNamingThem) {

@@ -1,16 +1,17 @@
 // `telenano run` and `telenano bench loop` through the real executable: the
 // whole pipeline (scripted operator -> controller -> simulated AFM -> device)
 // on the haptic thread, recorded and exported.
-#include <gtest/gtest.h>
+#include "run_cli.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-
-#include "run_cli.hpp"
 
 namespace {
 
@@ -19,8 +20,8 @@ using telenano::test::temp_path;
 
 TEST(RunCli, ApproachRetractIsRecordedWithThePullOffOfTheSiliconPair) {
   const auto rec = temp_path("touch.tnrec");
-  const auto r = run_cli(TELENANO_EXE, {"run", "--surface", "synthetic:tips,xres=128,yres=128", "--record",
-                                        rec.string(), "--json"});
+  const auto r = run_cli(TELENANO_EXE,
+                         {"run", "--surface", "synthetic:tips,xres=128,yres=128", "--record", rec.string(), "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   // approach 2 s + hold 0.5 s + retract 2 s at 1 kHz, ended by the scripted device.
@@ -35,7 +36,8 @@ TEST(RunCli, ApproachRetractIsRecordedWithThePullOffOfTheSiliconPair) {
   EXPECT_LT(j["max_repulsive_N"].get<double>(), 200e-9);
   EXPECT_NEAR(j["max_attractive_N"].get<double>(), -80e-9, 12e-9);
   EXPECT_EQ(j["slave_fault"], "none");
-  for (const char* k : {"device_read", "control", "slave_step", "force_calc", "device_write", "publish", "tick", "period_error"})
+  for (const char* k :
+       {"device_read", "control", "slave_step", "force_calc", "device_write", "publish", "tick", "period_error"})
     EXPECT_TRUE(j["components_us"].contains(k)) << k;
 
   const auto csv = temp_path("touch.csv");
@@ -89,6 +91,32 @@ TEST(BenchSlaveCli, PrintsTheNamedKeys) {
     EXPECT_GT(j[k].get<double>(), 0.0) << k;
     EXPECT_TRUE(std::isfinite(j[k].get<double>())) << k;
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(RunCli, ObjectsFromASceneFileRestOnTheScanOrAreRefusedNamingTheFile) {
+  const auto scene = temp_path("run-objects.toml");
+  {
+    std::ofstream f(scene);
+    f << "[[sphere]]\nx = 2.0e-6\ny = 2.0e-6\nradius = 25e-9\nmaterial = \"gold\"\n";
+  }
+  auto r = run_cli(TELENANO_EXE, {"run", "--surface", "synthetic:tips,xres=64,yres=64", "--objects", scene.string(),
+                                  "--profile", "hold", "--seconds", "0.05", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out).at("objects").get<int>(), 1);
+  {
+    std::ofstream f(scene);
+    f << "[[sphere]]\nx = 2.0e-6\ny = 2.0e-6\nradius = -25e-9\nmaterial = \"gold\"\n";
+  }
+  r = run_cli(TELENANO_EXE, {"run", "--surface", "synthetic:tips,xres=64,yres=64", "--objects", scene.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(scene.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("sphere 1 of 1"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("radius"), std::string::npos) << r.err;
+  std::filesystem::remove(scene);
 }
 
 }  // namespace

@@ -57,8 +57,9 @@ TEST(ExperimentConfig, ShippedPaperFileHoldsThePaperDefaults) {
 TEST(ExperimentConfig, ValuesOverrideTheDefaults) {
   const ExperimentConfig c = parse_config(
       "[tip]\nradius = 10e-9\n[control]\nalpha_p = 1e-7\narchitecture = \"position-position\"\n"
-      "[loop]\nrate_hz = 2000\nseed = 7\n[cantilever]\ntilt_deg = 10\n",
+      "[loop]\nrate_hz = 2000\nseed = 7\n[cantilever]\ntilt_deg = 10\n[surface]\nobjects = \"scene.toml\"\n",
       "t.toml");
+  EXPECT_EQ(c.stack.objects_file, "scene.toml");
   EXPECT_EQ(c.stack.afm.interaction.contact.radius, 10e-9);
   EXPECT_EQ(c.stack.position_scale, 1e-7);
   EXPECT_EQ(c.stack.architecture, control::Architecture::kPositionPosition);

@@ -36,8 +36,8 @@ TEST(GuiApp, TheMouseDrivesTheVirtualDevice) {
   GuiInput drag;
   drag.over_view = true;
   drag.left = true;
-  drag.drag_x = 100.0;   // right
-  drag.drag_y = -50.0;   // up the screen: away from the user, -z of D
+  drag.drag_x = 100.0;  // right
+  drag.drag_y = -50.0;  // up the screen: away from the user, -z of D
   h.frame(app, drag);
   EXPECT_NEAR(app.cursor_D().x(), 100.0 * 0.2e-3, 1e-12);
   EXPECT_NEAR(app.cursor_D().z(), -50.0 * 0.2e-3, 1e-12);
@@ -143,7 +143,8 @@ TEST(GuiApp, PushingTheDeviceDownTouchesAndDentsTheDisplayedSurface) {
     const viewer::HeightPyramid& p = app.renderer().pyramid();
     for (std::size_t j = 0; j < scan.yres; ++j)
       for (std::size_t i = 0; i < scan.xres; ++i)
-        if (std::abs(p.data(0)[j * scan.xres + i] - static_cast<float>(scan.at(scan.yres - 1 - j, i) - app.renderer().frame().z_ref)) > 1e-12f)
+        if (std::abs(p.data(0)[j * scan.xres + i] -
+                     static_cast<float>(scan.at(scan.yres - 1 - j, i) - app.renderer().frame().z_ref)) > 1e-12f)
           return true;
     return false;
   };
@@ -211,9 +212,8 @@ TEST(GuiAppExternal, DrivesAndShowsASessionItDoesNotOwnAndRefusesToRebuildIt) {
   // The GUI gone, the session it was handed runs on: its owner stops it.
   EXPECT_TRUE(outside.session().running());
   const std::uint64_t ticks = outside.session().ticks();
-  EXPECT_TRUE(eventually([&] { return outside.session().ticks() > ticks + 20; }, [] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }));
+  EXPECT_TRUE(eventually([&] { return outside.session().ticks() > ticks + 20; },
+                         [] { std::this_thread::sleep_for(std::chrono::milliseconds(5)); }));
   outside.session().stop();
 }
 

@@ -57,26 +57,27 @@ experiment::RunOutcome write_figure(const std::filesystem::path& out) {
 
 GuiOptions stand_ins() {
   GuiOptions o;
-  o.experiments = {
-      {"figure", "writes a figure",
-       [](const std::filesystem::path&, const std::filesystem::path& out, const std::function<void(double)>& progress,
-          const std::atomic<bool>&) {
-         progress(0.5);
-         return write_figure(out);
-       }},
-      {"broken", "its config cannot be read",
-       [](const std::filesystem::path& config, const std::filesystem::path&, const std::function<void(double)>&,
-          const std::atomic<bool>&) -> experiment::RunOutcome { throw FileError(config.string(), "cannot be opened"); }},
-      {"endless", "runs until cancelled",
-       [](const std::filesystem::path&, const std::filesystem::path&, const std::function<void(double)>& progress,
-          const std::atomic<bool>& cancel) {
-         for (int i = 0; i < 60000 && !cancel.load(); ++i) {
-           progress(0.25);
-           std::this_thread::sleep_for(std::chrono::milliseconds(1));
-         }
-         progress(0.25);  // throws once cancelled
-         return experiment::RunOutcome{};
-       }}};
+  o.experiments = {{"figure", "writes a figure",
+                    [](const std::filesystem::path&, const std::filesystem::path& out,
+                       const std::function<void(double)>& progress, const std::atomic<bool>&) {
+                      progress(0.5);
+                      return write_figure(out);
+                    }},
+                   {"broken", "its config cannot be read",
+                    [](const std::filesystem::path& config, const std::filesystem::path&,
+                       const std::function<void(double)>&, const std::atomic<bool>&) -> experiment::RunOutcome {
+                      throw FileError(config.string(), "cannot be opened");
+                    }},
+                   {"endless", "runs until cancelled",
+                    [](const std::filesystem::path&, const std::filesystem::path&,
+                       const std::function<void(double)>& progress, const std::atomic<bool>& cancel) {
+                      for (int i = 0; i < 60000 && !cancel.load(); ++i) {
+                        progress(0.25);
+                        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+                      }
+                      progress(0.25);  // throws once cancelled
+                      return experiment::RunOutcome{};
+                    }}};
   return o;
 }
 
@@ -335,7 +336,8 @@ TEST(GuiRunners, ABadConfigOrFolderIsTheGuisErrorAndTheSessionKeepsRunning) {
   EXPECT_NE(app.error().find("/nonexistent/paper.toml"), std::string::npos) << app.error();
   EXPECT_NE(app.error().find("experiment touch-z"), std::string::npos) << app.error();
   app.clear_error();
-  EXPECT_EQ(gui.run("touch-z", "", "/proc/telenano-no-such-folder"), GuiExperimentRunner::State::kFailed);  // not creatable
+  EXPECT_EQ(gui.run("touch-z", "", "/proc/telenano-no-such-folder"),
+            GuiExperimentRunner::State::kFailed);  // not creatable
   EXPECT_NE(app.error().find("/proc/telenano-no-such-folder"), std::string::npos) << app.error();
   EXPECT_EQ(app.stack(), live);
   const std::uint64_t ticks = live->session().ticks();

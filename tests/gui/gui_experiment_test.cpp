@@ -70,9 +70,9 @@ TEST(GuiExperimentRunner, RunsOnItsThreadAndGivesTheOutcome) {
 
 TEST(GuiExperimentRunner, CancelStopsTheRunAtItsNextProgressReport) {
   GuiExperimentRunner r;
-  const experiment::Runner e = stand_in([](const std::filesystem::path&, const std::filesystem::path&,
-                                          const std::function<void(double)>& progress,
-                                          const std::atomic<bool>&) { return endless(progress); });
+  const experiment::Runner e =
+      stand_in([](const std::filesystem::path&, const std::filesystem::path&,
+                  const std::function<void(double)>& progress, const std::atomic<bool>&) { return endless(progress); });
   ASSERT_TRUE(r.start(e, "", "/tmp/out"));
   EXPECT_FALSE(r.start(e, "", "/tmp/out")) << "one run at a time";
   EXPECT_TRUE(r.running());
@@ -87,11 +87,12 @@ TEST(GuiExperimentRunner, CancelStopsTheRunAtItsNextProgressReport) {
 
 TEST(GuiExperimentRunner, AnErrorNamesTheExperimentAndTheCause) {
   GuiExperimentRunner r;
-  ASSERT_TRUE(r.start(stand_in([](const std::filesystem::path& config, const std::filesystem::path&,
-                                  const std::function<void(double)>&, const std::atomic<bool>&) -> experiment::RunOutcome {
-                        throw FileError(config.string(), "cannot be opened");
-                      }),
-                      "/nonexistent/paper.toml", "/tmp/out"));
+  ASSERT_TRUE(
+      r.start(stand_in([](const std::filesystem::path& config, const std::filesystem::path&,
+                          const std::function<void(double)>&, const std::atomic<bool>&) -> experiment::RunOutcome {
+                throw FileError(config.string(), "cannot be opened");
+              }),
+              "/nonexistent/paper.toml", "/tmp/out"));
   wait_over(r);
   EXPECT_EQ(r.state(), GuiExperimentRunner::State::kFailed);
   EXPECT_NE(r.error().find("experiment stand-in"), std::string::npos) << r.error();

@@ -7,6 +7,10 @@
 #include <functional>
 #include <thread>
 
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
 #include "telenano/gui/gui_app.hpp"
 #include "telenano/viewer/image.hpp"
 #include "telenano/viewer/offscreen_target.hpp"
@@ -38,6 +42,17 @@ struct GuiHarness {
     return target.read();
   }
 };
+
+// Presses the widget called `label` in the panel column: activated during
+// one frame, it acts in the next, as after a click.
+inline void press(GuiHarness& h, GuiApp& app, const char* label) {
+  h.frame(app, {}, [label] {
+    ImGuiWindow* column = ImGui::FindWindowByName("telenano");
+    ASSERT_NE(column, nullptr) << "the panel column is drawn";
+    ImGui::ActivateItem(column->GetID(label));
+  });
+  h.frame(app);
+}
 
 // Calls `step` until `done` holds or `guard` passes. The guard only stops a
 // hang: a loaded machine under the sanitizers draws a frame in a second.

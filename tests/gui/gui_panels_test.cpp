@@ -2,8 +2,6 @@
 // as a click activates it (ImGui::ActivateItem) changes the setting it
 // shows, in a headless ImGui frame on EGL with the session running.
 #include <gtest/gtest.h>
-#include <imgui.h>
-#include <imgui_internal.h>
 
 #include "../viewer/gl_context.hpp"
 #include "gui_harness.hpp"
@@ -14,17 +12,7 @@ namespace {
 
 using test::eventually;
 using test::GuiHarness;
-
-// Presses the widget called `label` in the panel column: activated during
-// one frame, it acts in the next, as after a click.
-void press(GuiHarness& h, GuiApp& app, const char* label) {
-  h.frame(app, {}, [label] {
-    ImGuiWindow* column = ImGui::FindWindowByName("telenano");
-    ASSERT_NE(column, nullptr) << "the panel column is drawn";
-    ImGui::ActivateItem(column->GetID(label));
-  });
-  h.frame(app);
-}
+using test::press;
 
 TEST(GuiPanels, TheViewPanelSwitchesTheViewTheConeAndTheAnnotations) {
   TELENANO_REQUIRE_GL();

@@ -16,7 +16,8 @@ TEST(ScrollingSeries, KeepsTheNewestValuesOldestFirstFromTheOffset) {
   for (float v : {4.0f, 5.0f, 6.0f}) s.push(v);
   ASSERT_EQ(s.size(), 4u);
   // Oldest first from the offset: 3, 4, 5, 6.
-  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(s.data()[(s.oldest() + i) % s.capacity()], 3.0f + static_cast<float>(i));
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_EQ(s.data()[(s.oldest() + i) % s.capacity()], 3.0f + static_cast<float>(i));
   EXPECT_EQ(s.range(), (std::pair<float, float>{3.0f, 6.0f}));
   s.clear();
   EXPECT_EQ(s.size(), 0u);

@@ -1,14 +1,15 @@
 #include "telenano/runtime/teleop_stack.hpp"
 
-#include <cmath>
-#include <string>
-
 #include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/objects/scene_file.hpp"
 #include "telenano/surface/sampling.hpp"
 
 namespace telenano::runtime {
@@ -33,8 +34,8 @@ std::string name_of(const StackConfig& c) {
 // of the undeflected tip at each jump-in.
 struct TwoTouches {
   double first_jump_in = 0.0, second_jump_in = 0.0;  // truth p_base z [m]
-  double dent = 0.0;  // scan - deformed at the last contact point [m] (plastic only)
-  std::vector<double> first_fz;  // sensed Fz of every tick up to the retract's end [N]
+  double dent = 0.0;                                 // scan - deformed at the last contact point [m] (plastic only)
+  std::vector<double> first_fz;                      // sensed Fz of every tick up to the retract's end [N]
 };
 
 TwoTouches touch_twice(bool plastic) {
@@ -49,8 +50,8 @@ TwoTouches touch_twice(bool plastic) {
   c.afm.sensor.temperature = 0.0;
   const Vec3 down(0.0, -30e-3, 0.0);
   c.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman}, {1.0, down, master::kButtonDeadman},
-                 {1.2, down, master::kButtonDeadman},          {2.2, Vec3::Zero(), master::kButtonDeadman},
-                 {3.2, down, master::kButtonDeadman},          {3.4, down, master::kButtonDeadman}};
+                 {1.2, down, master::kButtonDeadman},         {2.2, Vec3::Zero(), master::kButtonDeadman},
+                 {3.2, down, master::kButtonDeadman},         {3.4, down, master::kButtonDeadman}};
   TeleopStack stack(c);
   TwoTouches r;
   bool was = false;
@@ -71,7 +72,8 @@ TwoTouches touch_twice(bool plastic) {
   if (plastic) {
     const auto* d = stack.deformer();
     const auto how = surface::Interpolation::kBicubic;
-    r.dent = surface::sample(d->scan(), last.x0, last.y0, how).z - surface::sample(d->deformed(), last.x0, last.y0, how).z;
+    r.dent =
+        surface::sample(d->scan(), last.x0, last.y0, how).z - surface::sample(d->deformed(), last.x0, last.y0, how).z;
   }
   return r;
 }
@@ -177,9 +179,57 @@ TEST(TeleopStack, PlasticMarksAreFeltOnTheNextTouch) {
   ASSERT_EQ(elastic.first_fz.size(), 2200u);
   std::size_t first_diff = 0;
   while (first_diff < 2200 && elastic.first_fz[first_diff] == plastic.first_fz[first_diff]) ++first_diff;
-  EXPECT_EQ(first_diff, 2200u) << "tick " << first_diff << ": elastic " << elastic.first_fz[std::min<std::size_t>(first_diff, 2199)]
-                               << " N, plastic " << plastic.first_fz[std::min<std::size_t>(first_diff, 2199)] << " N";
+  EXPECT_EQ(first_diff, 2200u) << "tick " << first_diff << ": elastic "
+                               << elastic.first_fz[std::min<std::size_t>(first_diff, 2199)] << " N, plastic "
+                               << plastic.first_fz[std::min<std::size_t>(first_diff, 2199)] << " N";
   EXPECT_GT(*std::max_element(plastic.first_fz.begin(), plastic.first_fz.end()), 10e-9) << "pressed in";
 }
 
+}  // namespace telenano::runtime
+
+namespace telenano::runtime {
+namespace {
+
+TEST(TeleopStack, ObjectsRestOnTheScanFromTheConfigurationOrAFile) {
+  StackConfig c = small();
+  const surface::HeightMap scan = load_stack_scan(c);
+  const double x = scan.x_of_col(20), y = scan.y_of_row(30);
+  c.objects.spheres.push_back({Vec3(x, y, 1.0), 25e-9, "gold"});  // z is the resting height, not this
+  const objects::Scene s = load_stack_objects(c, scan);
+  ASSERT_EQ(s.spheres.size(), 1u);
+  // Resting: the sphere's bottom touches the surface, so it is no higher than the pixel below plus r.
+  const double below = surface::sample(scan, x, y, surface::Interpolation::kBicubic).z;
+  EXPECT_LE(s.spheres[0].centre_S.z(), below + 25e-9 + 1e-12);
+  EXPECT_GE(s.spheres[0].centre_S.z(), below);
+  TeleopStack stack(c);
+  ASSERT_EQ(stack.objects().spheres.size(), 1u);
+  EXPECT_DOUBLE_EQ(stack.objects().spheres[0].centre_S.z(), s.spheres[0].centre_S.z());
+
+  // A scene file takes the place of the in-memory objects, and its errors name it.
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / "telenano-stack-objects.toml";
+  objects::Scene two = c.objects;
+  two.spheres.push_back({Vec3(x + 10e-9, y, 0.0), 25e-9, "gold"});  // overlaps the first
+  objects::write_scene(file, two);
+  c.objects_file = file.string();
+  try {
+    TeleopStack refused(c);
+    ADD_FAILURE() << "overlapping objects were accepted";
+  } catch (const InvalidParameter& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("sphere 1 of 2"), std::string::npos) << what;
+  }
+  std::filesystem::remove(file);
+
+  StackConfig off = small();
+  off.objects.spheres.push_back({Vec3(-1e-6, 0.0, 0.0), 25e-9, "gold"});
+  try {
+    (void)load_stack_objects(off, scan);
+    ADD_FAILURE() << "an object off the scan was accepted";
+  } catch (const InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("objects: sphere 1 of 1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
 }  // namespace telenano::runtime

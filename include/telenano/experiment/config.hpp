@@ -3,7 +3,7 @@
 // paper's values (Sec. 5) with the section each comes from.
 //
 // Keys (all optional; SI units; a missing key keeps the paper's value):
-//   [surface]    spec, channel, start ("highest" | "centre"), clearance
+//   [surface]    spec, channel, objects (a scene file), start ("highest" | "centre"), clearance
 //   [tip]        radius, youngs_modulus, poisson, work_of_adhesion, z0
 //   [sample]     youngs_modulus, poisson
 //   [forces]     van_der_waals, hamaker, capillary, relative_humidity, friction_coefficient

@@ -25,6 +25,7 @@
 #include "telenano/gui/gui_experiment.hpp"
 #include "telenano/gui/gui_session.hpp"
 #include "telenano/gui/gui_settings.hpp"
+#include "telenano/gui/object_editor.hpp"
 #include "telenano/gui/scrolling_series.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
@@ -95,6 +96,15 @@ class GuiApp {
   // Returns whether the new settings are in use (false, with error(), for
   // an external session).
   bool apply(const GuiSettings& settings);
+  // Rebuilds the stack with `scene` as its objects (the Objects panel's
+  // edits), as apply() does. On failure (an overlap, an object off the scan)
+  // the old stack and its objects stay, and error() names the object.
+  bool apply_objects(const objects::Scene& scene);
+  // The Objects panel's scene, selection and file.
+  ObjectEditor& object_editor() noexcept { return object_editor_; }
+  // Saves the panel's scene to `path`; failures go to error().
+  bool save_objects(const std::string& path);
+
   // Starts / stops recording the session into `path`; failures go to error().
   bool start_recording(const std::string& path);
   void stop_recording();
@@ -164,6 +174,9 @@ class GuiApp {
   void panel_scaling();
   void panel_device();
   void panel_recording();
+  void panel_objects();
+  void panel_object_add();
+  void show_objects();
   void panel_experiments();
   void experiment_results();
   void follow_experiment();
@@ -188,7 +201,18 @@ class GuiApp {
   double tip_radius_ = 30e-9;  // the stack's tip radius, shown in the probe panel [m]
   std::string error_;
   std::string record_path_ = "session.tnrec";
-  std::string surface_edit_;     // the surface field's text
+  std::string surface_edit_;  // the surface field's text
+
+  // The Objects panel.
+  ObjectEditor object_editor_;
+  std::string object_material_ = "gold";  // what "Add" makes
+  double object_radius_ = 25e-9;          // [m] (a 50 nm gold colloid)
+  double rod_length_ = 500e-9;            // [m]
+  double rod_angle_ = 0.0;                // [rad] from +x
+  double rod_radius_ = 1e-9;              // [m] (a single-wall nanotube)
+  std::string rod_material_ = "cnt";
+  Vec3 object_place_ = Vec3::Zero();  // where "Add" puts the new object's centre in S [m]
+  std::string objects_path_ = "scene.toml";
   std::uint64_t last_tick_ = 0;  // tick of the snapshot last plotted
   std::uint64_t dents_shown_ = 0;
   int width_ = 1, height_ = 1;

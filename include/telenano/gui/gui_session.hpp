@@ -19,6 +19,7 @@
 #include "telenano/core/math.hpp"
 #include "telenano/master/haptic_device.hpp"
 #include "telenano/master/virtual_device.hpp"
+#include "telenano/objects/scene.hpp"
 #include "telenano/runtime/session.hpp"
 #include "telenano/surface/height_map.hpp"
 
@@ -35,6 +36,11 @@ class GuiSession {
   // The scan the slave touches (a local copy when the slave is elsewhere).
   virtual const surface::HeightMap& scan() const = 0;
   virtual const std::string& surface_format() const = 0;
+  // The objects resting on the scan at the start (none when the session has no scene).
+  virtual const objects::Scene& objects() const {
+    static const objects::Scene none;
+    return none;
+  }
   // The surface point the tip started over, in S [m].
   virtual Vec3 start_point() const = 0;
   virtual double kz() const = 0;          // cantilever normal stiffness [N/m]

@@ -115,6 +115,8 @@ class SlaveStation {
   // Not while running: the instrument itself.
   const slave::SimulatedAfm& afm() const noexcept { return *afm_; }
   const surface::HeightMap& scan() const noexcept { return scan_; }
+  // The objects resting on the scan (runtime::load_stack_objects), as they were at the start.
+  const objects::Scene& objects() const noexcept { return objects_; }
 
  private:
   struct Applied {
@@ -131,6 +133,7 @@ class SlaveStation {
   std::uint64_t session_;
   std::string format_;
   surface::HeightMap scan_;
+  objects::Scene objects_;
   std::unique_ptr<slave::SimulatedAfm> afm_;
   double period_ = 0.0;  // [s]
   StationConfigMessage config_;

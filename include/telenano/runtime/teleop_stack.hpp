@@ -24,6 +24,7 @@
 #include "telenano/master/scripted_device.hpp"
 #include "telenano/master/simulated_hand.hpp"
 #include "telenano/master/virtual_device.hpp"
+#include "telenano/objects/scene.hpp"
 #include "telenano/runtime/session.hpp"
 #include "telenano/slave/simulated_afm.hpp"
 #include "telenano/surface/height_map.hpp"
@@ -55,6 +56,8 @@ struct ProfileParams {
 struct StackConfig {
   std::string surface = "synthetic:tips";  // surface::load_surface spec
   int channel = -1;                        // channel id; -1: the first channel in metres
+  std::string objects_file;                // scene file of objects on the scan ("": `objects` below)
+  objects::Scene objects;                  // objects on the scan when objects_file is "" (x, y; z from resting)
   StartPoint start = StartPoint::kHighest;
   double start_clearance = 20e-9;  // tip above the surface at the start [m], > 0
   Vec3 start_xyz = Vec3::Zero();   // kGiven: the undeflected tip's start in S [m]
@@ -99,6 +102,11 @@ Vec3 start_point(const surface::HeightMap& map, StartPoint where);
 // The scan `config.surface` names, its channel picked and validated;
 // `format` (when not null) receives the file format.
 surface::HeightMap load_stack_scan(const StackConfig& config, std::string* format = nullptr);
+// The objects on `scan`, validated and resting on it: objects_file's when it
+// names one (errors name the file), else config.objects (errors name
+// "objects"). Throws FileError, FormatError or InvalidParameter naming the
+// object ("sphere 2 of 3") and the key.
+objects::Scene load_stack_objects(const StackConfig& config, const surface::HeightMap& scan);
 // The surface point the tip starts over in S [m] (kGiven: start_xyz).
 Vec3 stack_start(const StackConfig& config, const surface::HeightMap& scan);
 // The haptic device the configuration names (not opened yet).
@@ -121,6 +129,8 @@ class TeleopStack {
 
   const StackConfig& config() const noexcept { return config_; }
   const surface::HeightMap& scan() const noexcept { return scan_; }
+  // The objects resting on the scan (load_stack_objects), as they were at the start.
+  const objects::Scene& objects() const noexcept { return objects_; }
   const std::string& surface_format() const noexcept { return format_; }
   master::HapticDevice& device() noexcept { return *device_; }
   // The virtual device when config.device is "virtual", else nullptr.
@@ -135,6 +145,7 @@ class TeleopStack {
  private:
   StackConfig config_;
   surface::HeightMap scan_;
+  objects::Scene objects_;
   std::string format_;
   Vec3 start_ = Vec3::Zero();
   std::unique_ptr<master::HapticDevice> device_;

@@ -1,0 +1,138 @@
+// The Objects panel: the scene's spheres and rods in a list, the selected
+// one moved, sent to the tip or deleted, new ones added, the scene saved as
+// a scene file. Each edit rebuilds the stack with the new scene (apply), so
+// the slave and the view always hold the objects the panel shows.
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <fmt/format.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "gui_widgets.hpp"
+#include "telenano/core/error.hpp"
+#include "telenano/gui/gui_app.hpp"
+#include "telenano/physics/materials.hpp"
+#include "telenano/viewer/object_glyphs.hpp"
+
+namespace telenano::gui {
+namespace {
+
+// A length in nm, edited in place; returns true when Enter changed it.
+bool input_nm(const char* label, double& si) {
+  double nm = 1e9 * si;
+  if (!ImGui::InputDouble(label, &nm, 0.0, 0.0, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue)) return false;
+  si = 1e-9 * nm;
+  return true;
+}
+
+bool object_material_combo(const char* label, std::string& value) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, value.c_str())) {
+    for (const physics::Material& m : physics::materials()) {
+      const std::string name(m.name);
+      if (ImGui::Selectable(name.c_str(), value == name)) {
+        changed = value != name;
+        value = name;
+      }
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+}  // namespace
+
+bool GuiApp::apply_objects(const objects::Scene& scene) {
+  GuiSettings s = settings_;
+  s.stack.objects_file.clear();
+  s.stack.objects = scene;
+  const std::optional<std::size_t> keep = object_editor_.selected();
+  if (!apply(s)) {
+    if (session_ != nullptr) object_editor_.reset(session_->objects());
+    show_objects();
+    return false;
+  }
+  object_editor_.select(keep);
+  show_objects();
+  return true;
+}
+
+bool GuiApp::save_objects(const std::string& path) {
+  try {
+    object_editor_.save(path);
+    return true;
+  } catch (const Error& e) {
+    error_ = e.what();
+  }
+  return false;
+}
+
+// The session's objects as the view draws them, the panel's selection highlighted.
+void GuiApp::show_objects() {
+  scene_.objects =
+      session_ != nullptr ? viewer::object_glyphs(session_->objects()) : std::vector<viewer::ObjectGlyph>{};
+  const std::optional<std::size_t> sel = object_editor_.selected();
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i) scene_.objects[i].highlighted = sel && *sel == i;
+}
+
+void GuiApp::panel_objects() {
+  ObjectEditor& ed = object_editor_;
+  ImGui::TextDisabled("%zu objects (%zu spheres, %zu rods)", ed.count(), ed.scene().spheres.size(),
+                      ed.scene().rods.size());
+  if (ImGui::BeginListBox("##objects", ImVec2(-1.0f, 5.0f * ImGui::GetTextLineHeightWithSpacing()))) {
+    for (std::size_t i = 0; i < ed.count(); ++i) {
+      const bool selected = ed.selected() == i;
+      if (ImGui::Selectable(fmt::format("{}##object{}", ed.describe(i), i).c_str(), selected)) {
+        ed.select(selected ? std::nullopt : std::optional<std::size_t>(i));
+        show_objects();
+      }
+    }
+    ImGui::EndListBox();
+  }
+  if (external()) {
+    ImGui::TextDisabled("the slave station's objects");
+    return;
+  }
+  if (const std::optional<Vec3> c = ed.selected_centre()) {
+    double x = c->x(), y = c->y();
+    const bool moved_x = input_nm("x [nm]", x);
+    const bool moved_y = input_nm("y [nm]", y);
+    if ((moved_x || moved_y) && ed.move_selected_to(x, y)) apply_objects(ed.scene());
+    if (ImGui::Button("To the tip")) {
+      if (ed.move_selected_to(scene_.tip.p_ST.x(), scene_.tip.p_ST.y())) apply_objects(ed.scene());
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Delete") && ed.remove_selected()) apply_objects(ed.scene());
+  }
+  ImGui::Separator();
+  panel_object_add();
+  ImGui::Separator();
+  ImGui::InputText("scene file", &objects_path_);
+  if (ImGui::Button("Save scene")) save_objects(objects_path_);
+}
+
+void GuiApp::panel_object_add() {
+  input_nm("add at x [nm]", object_place_.x());
+  input_nm("add at y [nm]", object_place_.y());
+  if (ImGui::SmallButton("Here: the tip's x, y")) object_place_.head<2>() = scene_.tip.p_ST.head<2>();
+  object_material_combo("sphere material", object_material_);
+  input_nm("sphere radius [nm]", object_radius_);
+  if (ImGui::Button("Add sphere")) {
+    object_editor_.add_sphere(object_place_.x(), object_place_.y(), object_radius_, object_material_);
+    apply_objects(object_editor_.scene());
+  }
+  object_material_combo("rod material", rod_material_);
+  input_nm("rod radius [nm]", rod_radius_);
+  input_nm("rod length [nm]", rod_length_);
+  double deg = rod_angle_ * 180.0 / std::numbers::pi;
+  if (ImGui::InputDouble("rod angle [deg]", &deg, 0.0, 0.0, "%.1f", ImGuiInputTextFlags_EnterReturnsTrue))
+    rod_angle_ = deg * std::numbers::pi / 180.0;
+  if (ImGui::Button("Add rod")) {
+    object_editor_.add_rod(object_place_.x(), object_place_.y(), rod_length_, rod_angle_, rod_radius_, rod_material_);
+    apply_objects(object_editor_.scene());
+  }
+}
+
+}  // namespace telenano::gui
