@@ -42,8 +42,27 @@ std::string status_line(const net::WatchStats& s) {
     line += fmt::format(" | master |f| {:.3f} N, {}, rtt p50 {:.0f} us", s.last_master.f_DM.norm(),
                         control::to_string(static_cast<control::ControlStatus>(s.last_master.control_status)),
                         1e6 * s.last_master.rtt_p50);
+  if (s.objects.size() > 0) line += fmt::format(" | {} objects", s.objects.size());
   line += fmt::format(" | {} states, {} lost\n", s.slave_states, s.slave_stream.lost);
   return line;
+}
+
+// The station's objects now: id, type, axis ends in S [m] (a sphere's both
+// at its centre), radius [m], material and mode.
+nlohmann::json object_list_json(const net::ObjectTable& table) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& [id, m] : table.states()) {
+    const Vec3 &a = m.end0_S, &b = m.end1_S;
+    list.push_back({{"id", id},
+                    {"type", m.kind == net::ObjectKind::kSphere ? "sphere" : "rod"},
+                    {"end0_m", {a.x(), a.y(), a.z()}},
+                    {"end1_m", {b.x(), b.y(), b.z()}},
+                    {"radius_m", m.radius},
+                    {"material", m.material},
+                    {"mode", m.mode},
+                    {"version", m.version}});
+  }
+  return list;
 }
 
 void run_watch(const WatchOptions& o) {
@@ -70,7 +89,10 @@ void run_watch(const WatchOptions& o) {
                      {"max_attractive_N", s.fz_min},
                      {"max_repulsive_N", s.fz_max},
                      {"max_hand_force_N", s.max_hand_force},
-                     {"slave_stream", link_json(s.slave_stream)}};
+                     {"slave_stream", link_json(s.slave_stream)},
+                     {"objects", s.objects.size()},
+                     {"object_states", s.object_states},
+                     {"object_list", object_list_json(s.objects)}};
   if (s.have_station)
     doc["station"] = {{"surface", s.station.surface},
                       {"rate_hz", s.station.rate_hz},

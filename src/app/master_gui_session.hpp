@@ -31,6 +31,9 @@ class MasterGuiSession final : public gui::GuiSession {
   Vec3 start_point() const override { return station_.station().start; }
   double kz() const override { return station_.station().kz; }
   double tip_radius() const override { return station_.station().tip_radius; }
+  // The station's objects as rt/<ns>/slave/objects brings them.
+  objects::Scene objects() const override { return station_.remote().objects(); }
+  std::uint64_t objects_version() const override { return station_.remote().objects_changes(); }
   void start() override;
   std::string remote() const override;
   std::string link_status() const override;

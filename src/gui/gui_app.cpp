@@ -85,6 +85,7 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
     p->clear();
   last_tick_ = 0;
   object_editor_.reset(session.objects());
+  objects_version_ = session.objects_version();
   const surface::HeightMap& scan = session.scan();
   object_place_ = Vec3(scan.x_of_col(scan.xres / 2), scan.y_of_row(scan.yres / 2), 0.0);
   show_objects();
@@ -183,6 +184,15 @@ void GuiApp::follow_session() {
     ++dents_shown_;
   }
   if (!dirty.empty()) renderer_.update_patch(display_deformer_->deformed(), dirty);
+
+  // Objects that moved, broke or arrived over the network.
+  if (const std::uint64_t v = session_->objects_version(); v != objects_version_) {
+    objects_version_ = v;
+    const std::optional<std::size_t> keep = object_editor_.selected();
+    object_editor_.reset(session_->objects());
+    object_editor_.select(keep);
+    show_objects();
+  }
 
   const runtime::SessionSnapshot& snap = session.latest();
   const Vec3& f = snap.sensed.f_T_S;

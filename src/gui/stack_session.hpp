@@ -22,7 +22,7 @@ class StackSession final : public GuiSession {
   master::VirtualDevice* virtual_device() override { return stack_->virtual_device(); }
   const surface::HeightMap& scan() const override { return stack_->scan(); }
   const std::string& surface_format() const override { return stack_->surface_format(); }
-  const objects::Scene& objects() const override { return stack_->objects(); }
+  objects::Scene objects() const override { return stack_->objects(); }
   Vec3 start_point() const override { return stack_->start(); }
   double kz() const override { return stack_->afm().cantilever().kz(); }
   double tip_radius() const override { return stack_->config().afm.interaction.contact.radius; }

@@ -14,6 +14,6 @@ target_link_libraries(telenano_net_msgs PRIVATE telenano_net_idl PUBLIC CycloneD
 target_include_directories(telenano_net_msgs SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})
 set_target_properties(telenano_net_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-telenano_add_module(NAME net DEPS telenano::core telenano::runtime telenano::slave telenano::control
+telenano_add_module(NAME net DEPS telenano::core telenano::runtime telenano::slave telenano::control telenano::objects
                     telenano::master CycloneDDS::ddsc
                     PRIVATE_DEPS telenano_net_msgs fmt::fmt)

@@ -150,6 +150,9 @@ struct Wire<MasterConfigMessage>
     : WireOf<telenano_msgs_msg_dds__MasterConfig_, &telenano_msgs_msg_dds__MasterConfig__desc,
              &TopicNames::master_config, Qos::kConfig> {};
 template <>
+struct Wire<ObjectStateMessage> : WireOf<telenano_msgs_msg_dds__ObjectState_, &telenano_msgs_msg_dds__ObjectState__desc,
+                                         &TopicNames::slave_objects, Qos::kConfig> {};
+template <>
 struct Wire<PointStampedMessage>
     : WireOf<geometry_msgs_msg_dds__PointStamped_, &geometry_msgs_msg_dds__PointStamped__desc,
              &TopicNames::tip_position, Qos::kStream> {};
@@ -257,6 +260,7 @@ template const char* wire_type_name<StationConfigMessage>() noexcept;
 template const char* wire_type_name<RequestMessage>() noexcept;
 template const char* wire_type_name<MasterStateMessage>() noexcept;
 template const char* wire_type_name<MasterConfigMessage>() noexcept;
+template const char* wire_type_name<ObjectStateMessage>() noexcept;
 template const char* wire_type_name<PointStampedMessage>() noexcept;
 template const char* wire_type_name<WrenchStampedMessage>() noexcept;
 template class Writer<CommandMessage>;
@@ -265,6 +269,7 @@ template class Writer<StationConfigMessage>;
 template class Writer<RequestMessage>;
 template class Writer<MasterStateMessage>;
 template class Writer<MasterConfigMessage>;
+template class Writer<ObjectStateMessage>;
 template class Writer<PointStampedMessage>;
 template class Writer<WrenchStampedMessage>;
 template class Reader<CommandMessage>;
@@ -273,6 +278,7 @@ template class Reader<StationConfigMessage>;
 template class Reader<RequestMessage>;
 template class Reader<MasterStateMessage>;
 template class Reader<MasterConfigMessage>;
+template class Reader<ObjectStateMessage>;
 template class Reader<PointStampedMessage>;
 template class Reader<WrenchStampedMessage>;
 

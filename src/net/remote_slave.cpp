@@ -44,6 +44,7 @@ RemoteSlave::RemoteSlave(Domain& domain, const RemoteSlaveParams& params)
   command_writer_ = std::make_unique<Writer<CommandMessage>>(domain);
   request_writer_ = std::make_unique<Writer<RequestMessage>>(domain);
   config_reader_ = std::make_unique<Reader<StationConfigMessage>>(domain);
+  objects_reader_ = std::make_unique<Reader<ObjectStateMessage>>(domain);
   state_reader_ = std::make_unique<Reader<StateMessage>>(domain, [this] { on_state(); });
   listening_.store(state_reader_.get(), std::memory_order_release);
   thread_ = std::thread([this] { run(); });
@@ -54,6 +55,20 @@ RemoteSlave::~RemoteSlave() {
   if (thread_.joinable()) thread_.join();
   listening_.store(nullptr, std::memory_order_release);
   state_reader_.reset();  // waits for a listener call in progress
+}
+
+objects::Scene RemoteSlave::objects() const {
+  std::lock_guard<std::mutex> lock(objects_mutex_);
+  ObjectStateMessage m;
+  while (objects_reader_->take(m)) objects_.apply(m);
+  return objects_.scene();
+}
+
+std::uint64_t RemoteSlave::objects_changes() const {
+  std::lock_guard<std::mutex> lock(objects_mutex_);
+  ObjectStateMessage m;
+  while (objects_reader_->take(m)) objects_.apply(m);
+  return objects_.changes();
 }
 
 const StationConfigMessage& RemoteSlave::connect(double timeout) {

@@ -7,8 +7,11 @@
 #include <cmath>
 #include <limits>
 
+#include <fmt/format.h>
+
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
+#include "telenano/net/object_table.hpp"
 
 namespace telenano::net {
 
@@ -107,6 +110,10 @@ SlaveStation::SlaveStation(Domain& domain, const SlaveStationParams& params)
   }
   request_reader_ = std::make_unique<Reader<RequestMessage>>(domain);
   if (!config_writer_->write(config_)) throw Error("net: the station's configuration could not be published");
+  // Every object once, at rest; transient-local, so a later master or viewer gets them too.
+  objects_writer_ = std::make_unique<Writer<ObjectStateMessage>>(domain);
+  for (const ObjectStateMessage& m : object_states(objects_, session_))
+    if (!objects_writer_->write(m)) throw Error(fmt::format("net: object {} could not be published", m.id));
   command_reader_ = std::make_unique<Reader<CommandMessage>>(domain, [this] { on_command(); });
   listening_.store(command_reader_.get(), std::memory_order_release);
 }

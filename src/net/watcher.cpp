@@ -11,6 +11,7 @@ Watcher::Watcher(Domain& domain, const LinkParams& link) : monitor_(link) {
   master_state_reader_ = std::make_unique<Reader<MasterStateMessage>>(domain, [this] { on_master_state(); });
   position_reader_ = std::make_unique<Reader<PointStampedMessage>>(domain, [this] { on_position(); });
   wrench_reader_ = std::make_unique<Reader<WrenchStampedMessage>>(domain, [this] { on_wrench(); });
+  objects_reader_ = std::make_unique<Reader<ObjectStateMessage>>(domain, [this] { on_objects(); });
   ready_.store(true, std::memory_order_release);
   // Whatever arrived while the readers were being made (the configurations
   // come at once: they are transient-local).
@@ -19,6 +20,7 @@ Watcher::Watcher(Domain& domain, const LinkParams& link) : monitor_(link) {
   on_master_state();
   on_position();
   on_wrench();
+  on_objects();
 }
 
 Watcher::~Watcher() {
@@ -28,6 +30,7 @@ Watcher::~Watcher() {
     ready_.store(false, std::memory_order_release);
   }
   // Each reset removes its listener first, waiting for a call in progress.
+  objects_reader_.reset();
   wrench_reader_.reset();
   position_reader_.reset();
   master_state_reader_.reset();
@@ -94,6 +97,13 @@ void Watcher::on_position() {
   drain(mutex_, ready_, position_reader_, [this](const PointStampedMessage& p) {
     ++stats_.tip_positions;
     stats_.last_position = p;
+  });
+}
+
+void Watcher::on_objects() {
+  drain(mutex_, ready_, objects_reader_, [this](const ObjectStateMessage& m) {
+    ++stats_.object_states;
+    stats_.objects.apply(m);
   });
 }
 

@@ -142,6 +142,22 @@ void fields(M& m, W& w, F&& f) {
   f(m.link_timeout, w.link_timeout);
 }
 
+// telenano_msgs/ObjectState.
+template <Is<ObjectStateMessage> M, class W, class F>
+void fields(M& m, W& w, F&& f) {
+  f(m.header, w.header);
+  f(m.session, w.session);
+  f(m.id, w.id);
+  f(m.kind, w.kind);
+  f(m.mode, w.mode);
+  f(m.present, w.present);
+  f(m.end0_S, w.end0);
+  f(m.end1_S, w.end1);
+  f(m.radius, w.radius);
+  f(m.material, w.material);
+  f(m.version, w.version);
+}
+
 // geometry_msgs/PointStamped.
 template <Is<PointStampedMessage> M, class W, class F>
 void fields(M& m, W& w, F&& f) {

@@ -1,11 +1,11 @@
 #include "telenano/net/channels.hpp"
 
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "net_fixture.hpp"
 

@@ -1,10 +1,10 @@
 #include "telenano/net/command_validator.hpp"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "telenano/core/error.hpp"
 
@@ -50,7 +50,7 @@ TEST(CommandValidator, RejectsAndCountsEachKindOfBadCommand) {
   m = command(1, ++seq);
   m.header.nanosec = 1000000000u;
   EXPECT_EQ(v.check(m, t += kMs), Verdict::kMalformed);
-  EXPECT_EQ(v.check(command(1, 0), t += kMs), Verdict::kMalformed);  // seq 0
+  EXPECT_EQ(v.check(command(1, 0), t += kMs), Verdict::kMalformed);      // seq 0
   EXPECT_EQ(v.check(command(0, ++seq), t += kMs), Verdict::kMalformed);  // session 0
 
   const double nan = std::numeric_limits<double>::quiet_NaN();

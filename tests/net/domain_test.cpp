@@ -1,9 +1,10 @@
 #include "telenano/net/domain.hpp"
 
-#include <gtest/gtest.h>
 #include <stdlib.h>
 
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "net_fixture.hpp"
 #include "telenano/core/error.hpp"

@@ -3,7 +3,6 @@
 #include <arpa/inet.h>
 #include <linux/netfilter.h>
 #include <poll.h>
-#include <libnetfilter_queue/libnetfilter_queue.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -11,6 +10,8 @@
 #include <cstring>
 #include <deque>
 #include <random>
+
+#include <libnetfilter_queue/libnetfilter_queue.h>
 
 namespace telenano::net::test {
 
@@ -40,7 +41,7 @@ struct LinkDelayQueue {
       q->owner->dropped_.fetch_add(1, std::memory_order_relaxed);
     } else {
       q->held.push_back({id, Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                  std::chrono::duration<double>(q->owner->delay_))});
+                                                std::chrono::duration<double>(q->owner->delay_))});
     }
     return 0;
   }

@@ -1,6 +1,5 @@
 #include "telenano/net/master_station.hpp"
 
-#include <gtest/gtest.h>
 #include <sched.h>
 #include <spawn.h>
 #include <sys/mman.h>
@@ -17,6 +16,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #ifdef TELENANO_HAVE_NFQUEUE
 #include "link_delay.hpp"
@@ -78,33 +79,31 @@ int run(const std::vector<std::string>& cmd, std::string* err = nullptr) {
 struct LinkPlan {
   // A delayed, lossy loopback: `tc netem` when the kernel has it, else the
   // same in user space (iptables NFQUEUE + LinkDelay).
-  double delay = 0.0;                             // each way [s]; 0: none
-  double loss = 0.0;                              // fraction of packets dropped
-  std::vector<std::string> cut;                   // the link goes away ...
-  std::vector<std::string> restore;               // ... and comes back
+  double delay = 0.0;                // each way [s]; 0: none
+  double loss = 0.0;                 // fraction of packets dropped
+  std::vector<std::string> cut;      // the link goes away ...
+  std::vector<std::string> restore;  // ... and comes back
   // (for a delayed link the cut drops every packet and is set by the impairment)
-  double cut_at = 2.2;                            // [s] after the session started
-  double cut_for = 0.3;                           // [s]
+  double cut_at = 2.2;   // [s] after the session started
+  double cut_for = 0.3;  // [s]
 };
 
 // The figures the children leave (plain data in shared memory).
 struct NetnsResult {
-  int setup = -1;          // 0: namespace, loopback and impairment in place
-  char note[256] = {};     // why not
-  char impairment[16] = {};  // "netem" or "nfqueue" (a delayed link)
+  int setup = -1;                          // 0: namespace, loopback and impairment in place
+  char note[256] = {};                     // why not
+  char impairment[16] = {};                // "netem" or "nfqueue" (a delayed link)
   std::uint64_t delayed = 0, dropped = 0;  // packets through the user-space delay
   int station_rc = -1;
   LinkSnapshot master_link;
   control::ControllerWarnings warnings;
-  double clamp = 0.0;      // the controller's force cap [N]
-  double max_speed = 0.0;  // its stage speed cap [m/s]
-  double rate_limit = 0.0; // its force rate cap [N/s]
+  double clamp = 0.0;       // the controller's force cap [N]
+  double max_speed = 0.0;   // its stage speed cap [m/s]
+  double rate_limit = 0.0;  // its force rate cap [N/s]
   SlaveStationStats station;
 };
 
-void note(NetnsResult& r, const std::string& text) {
-  std::strncpy(r.note, text.c_str(), sizeof r.note - 1);
-}
+void note(NetnsResult& r, const std::string& text) { std::strncpy(r.note, text.c_str(), sizeof r.note - 1); }
 
 int netns_session(const LinkPlan& plan, const std::string& record, NetnsResult& r) {
   if (unshare(CLONE_NEWNET) != 0) {
@@ -282,7 +281,8 @@ void expect_stable_and_cut_handled(const runtime::Recording& rec, const NetnsRes
   std::size_t e = b + 1;
   while (e < s.size() && s[e].control_status != static_cast<std::uint8_t>(control::ControlStatus::kOk)) ++e;
   ASSERT_LT(e, s.size()) << "control never resumed";
-  EXPECT_LE((runtime::to_vec3(s[e].p_ST_cmd) - runtime::to_vec3(s[b].p_ST_cmd)).norm(), r.max_speed * 1e-3 * (1.0 + 1e-9));
+  EXPECT_LE((runtime::to_vec3(s[e].p_ST_cmd) - runtime::to_vec3(s[b].p_ST_cmd)).norm(),
+            r.max_speed * 1e-3 * (1.0 + 1e-9));
   EXPECT_LE(norm(s[e].f_DM), r.rate_limit * 1e-3 * (1.0 + 1e-9));
   // Both sides saw the loss and the return; the station held its stage still.
   EXPECT_GE(r.master_link.link_losses, 1u);

@@ -28,7 +28,8 @@ TEST(Messages, AHeaderIsStampedNowInItsFrame) {
 TEST(Messages, ALongFrameIdIsTruncatedAndTerminated) {
   const Header h = make_header("a_frame_name_far_longer_than_sixteen");
   EXPECT_EQ(std::strlen(h.frame_id), kFrameIdCapacity - 1);
-  EXPECT_EQ(std::string(h.frame_id), std::string("a_frame_name_far_longer_than_sixteen").substr(0, kFrameIdCapacity - 1));
+  EXPECT_EQ(std::string(h.frame_id),
+            std::string("a_frame_name_far_longer_than_sixteen").substr(0, kFrameIdCapacity - 1));
 }
 
 TEST(Messages, TheMonotonicClockNeverGoesBack) {

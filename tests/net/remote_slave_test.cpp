@@ -1,6 +1,5 @@
 #include "telenano/net/remote_slave.hpp"
 
-#include <gtest/gtest.h>
 #include <sys/syscall.h>
 
 #include <chrono>
@@ -9,6 +8,8 @@
 #include <limits>
 #include <thread>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "net_fixture.hpp"
 #include "no_system_calls.hpp"
@@ -94,9 +95,9 @@ TEST(RemoteSlave, HapticTicksWithARemoteSlaveAllocateNothingAndMakeNoSystemCall)
   EXPECT_EQ(rc, 0) << (rc == telenano::test::kForbiddenCallExit
                            ? "a tick made system call " + std::to_string(telenano::test::forbidden_call()) +
                                  " (see /usr/include/x86_64-linux-gnu/asm/unistd_64.h)"
-                           : rc == 10   ? "a tick allocated"
-                           : rc == 20 ? "the exchange did not run"
-                                      : "the master failed (" + std::to_string(rc) + ")");
+                       : rc == 10 ? "a tick allocated"
+                       : rc == 20 ? "the exchange did not run"
+                                  : "the master failed (" + std::to_string(rc) + ")");
 }
 
 TEST(RemoteSlave, AStalledStationFadesTheForceOutHoldsTheStageAndControlResumes) {

@@ -1,7 +1,5 @@
 #include "telenano/net/slave_station.hpp"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,10 +7,14 @@
 #include <limits>
 #include <thread>
 
+#include <gtest/gtest.h>
+
 #include "net_fixture.hpp"
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/net/channels.hpp"
+#include "telenano/net/remote_slave.hpp"
+#include "telenano/net/watcher.hpp"
 #include "telenano/physics/cantilever.hpp"
 
 namespace telenano::net {
@@ -39,7 +41,8 @@ struct Rig {
         commands(test_domain),
         requests(test_domain),
         states(test_domain) {
-    EXPECT_TRUE(test::eventually([&] { return commands.matched() > 0 && requests.matched() > 0 && states.matched() > 0; }));
+    EXPECT_TRUE(
+        test::eventually([&] { return commands.matched() > 0 && requests.matched() > 0 && states.matched() > 0; }));
   }
   // The point the tip starts at: where the stage holds before any command [m].
   Vec3 origin() const { return station.afm().parameters().stage.coarse.position; }
@@ -85,31 +88,31 @@ TEST(SlaveStation, RejectsAndCountsMalformedAndOutOfRangeCommandsAndKeepsTheLast
   const Vec3 far = rig.origin() + Vec3(0.0, 0.0, -1e-3);  // 1 mm down: past the 5 um z travel
   CommandMessage m = rig.command(target);
   std::strcpy(m.header.frame_id, "device");
-  rig.send(m);                                                    // malformed
+  rig.send(m);  // malformed
   m = rig.command(target);
   m.header.nanosec = 2000000000u;
-  rig.send(m);                                                    // malformed
-  rig.send(rig.command(Vec3(nan, 0.0, 0.0)));                     // non-finite
+  rig.send(m);                                 // malformed
+  rig.send(rig.command(Vec3(nan, 0.0, 0.0)));  // non-finite
   m = rig.command(target);
   m.command.u_S.x() = std::numeric_limits<double>::infinity();
-  rig.send(m);                                                    // non-finite
-  rig.send(rig.command(far));                                     // out of range
+  rig.send(m);                 // non-finite
+  rig.send(rig.command(far));  // out of range
   m = rig.command(target);
-  m.command.v_ST_ref.z() = -1.0;                                  // 1 m/s
-  rig.send(m);                                                    // out of range
+  m.command.v_ST_ref.z() = -1.0;  // 1 m/s
+  rig.send(m);                    // out of range
   m = rig.command(far);
   m.link.session = 78;
-  rig.send(m);                                                    // out of range (checked before the sender)
-  rig.send(rig.command(target));                                  // valid: master 77 is alive
+  rig.send(m);                    // out of range (checked before the sender)
+  rig.send(rig.command(target));  // valid: master 77 is alive
   m = rig.command(target);
   m.link.session = 78;
-  rig.send(m);                                                    // foreign
+  rig.send(m);  // foreign
   m = rig.command(far);
-  m.link.seq = 1;                                                 // out of range before stale
+  m.link.seq = 1;  // out of range before stale
   rig.send(m);
   m = rig.command(target);
   m.link.seq = valid.link.seq;
-  rig.send(m);                                                    // stale: repeated
+  rig.send(m);  // stale: repeated
 
   const SlaveStationStats s = rig.station.stats();
   EXPECT_EQ(s.commands.accepted, 2u);
@@ -219,6 +222,33 @@ TEST(SlaveStation, WithoutAMasterItPublishesItsStateAndTheRos2MirrorsForViewers)
   EXPECT_DOUBLE_EQ(c.kz, physics::Cantilever(test::touch_station().stack.afm.cantilever).kz());
   EXPECT_GT(c.kz, 1.0);
   EXPECT_EQ(c.tip_radius, test::touch_station().stack.afm.interaction.contact.radius);
+  rig.station.stop();
+}
+
+TEST(SlaveStation, PublishesItsObjectsToLateMastersAndViewers) {
+  SlaveStationParams p = test::touch_station();
+  const surface::HeightMap scan = runtime::load_stack_scan(p.stack);
+  p.stack.objects.spheres.push_back({Vec3(scan.x_of_col(20), scan.y_of_row(20), 0.0), 25e-9, "gold"});
+  p.stack.objects.spheres.push_back({Vec3(scan.x_of_col(60), scan.y_of_row(20), 0.0), 40e-9, "latex"});
+  p.stack.objects.rods.push_back(
+      {Vec3(scan.x_of_col(30), scan.y_of_row(90), 0.0), Vec3(scan.x_of_col(50), scan.y_of_row(90), 0.0), 1e-9, "cnt"});
+  Rig rig("objects", p);
+  ASSERT_EQ(rig.station.objects().size(), 3u);
+  rig.station.start();
+  // Joined after the station published them (transient-local): a viewer and a master.
+  Watcher watcher(rig.test_domain);
+  RemoteSlave remote(rig.test_domain, RemoteSlaveParams{});
+  ASSERT_TRUE(test::eventually([&] { return watcher.stats().objects.size() == 3 && remote.objects().size() == 3; }))
+      << watcher.stats().objects.size() << " objects at the viewer, " << remote.objects().size() << " at the master";
+  const objects::Scene seen = remote.objects();
+  const objects::Scene& sent = rig.station.objects();
+  EXPECT_EQ(seen.spheres[1].centre_S, sent.spheres[1].centre_S) << "resting, as the station has them";
+  EXPECT_EQ(seen.spheres[1].material, "latex");
+  EXPECT_EQ(seen.rods[0].end1_S, sent.rods[0].end1_S);
+  const WatchStats w = watcher.stats();
+  EXPECT_EQ(w.objects.session(), rig.station.session());
+  EXPECT_EQ(w.objects.malformed(), 0u);
+  EXPECT_EQ(w.object_states, 3u);
   rig.station.stop();
 }
 

@@ -1,12 +1,13 @@
 #include "telenano/net/watcher.hpp"
 
-#include <gtest/gtest.h>
 #include <sys/mman.h>
 
 #include <atomic>
 #include <chrono>
 #include <new>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "net_fixture.hpp"
 #include "sanitized.hpp"
@@ -49,8 +50,7 @@ int watch(const DomainParams& dp, Seen* out) {
     }
     return last != 0 && (seq == last || now - quiet_since > kQuiet);
   };
-  while (!done() && std::chrono::steady_clock::now() < until)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  while (!done() && std::chrono::steady_clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const WatchStats s = w.stats();
   out->slave_states = s.slave_states;
   out->master_states = s.master_states;

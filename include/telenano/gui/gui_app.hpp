@@ -213,7 +213,8 @@ class GuiApp {
   std::string rod_material_ = "cnt";
   Vec3 object_place_ = Vec3::Zero();  // where "Add" puts the new object's centre in S [m]
   std::string objects_path_ = "scene.toml";
-  std::uint64_t last_tick_ = 0;  // tick of the snapshot last plotted
+  std::uint64_t last_tick_ = 0;        // tick of the snapshot last plotted
+  std::uint64_t objects_version_ = 0;  // the session's objects_version() last drawn
   std::uint64_t dents_shown_ = 0;
   int width_ = 1, height_ = 1;
 

@@ -14,6 +14,7 @@
 // control and viewer thread (Session's post, latest, pop_deformation).
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "telenano/core/math.hpp"
@@ -36,11 +37,10 @@ class GuiSession {
   // The scan the slave touches (a local copy when the slave is elsewhere).
   virtual const surface::HeightMap& scan() const = 0;
   virtual const std::string& surface_format() const = 0;
-  // The objects resting on the scan at the start (none when the session has no scene).
-  virtual const objects::Scene& objects() const {
-    static const objects::Scene none;
-    return none;
-  }
+  // The objects on the scan now (none when the session has no scene), and a
+  // count that changes whenever they do (the view redraws them then).
+  virtual objects::Scene objects() const { return {}; }
+  virtual std::uint64_t objects_version() const { return 0; }
   // The surface point the tip started over, in S [m].
   virtual Vec3 start_point() const = 0;
   virtual double kz() const = 0;          // cantilever normal stiffness [N/m]

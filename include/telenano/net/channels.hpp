@@ -8,8 +8,9 @@
 //            stale value late, and a reliable reader holds back every newer
 //            sample until the lost one is repaired (a whole round trip).
 //   request (RequestMessage): reliable, keep last 16, volatile.
-//   config  (StationConfigMessage, MasterConfigMessage): reliable,
-//            transient-local, keep last 1: a late joiner (a viewer, a
+//   config  (StationConfigMessage, MasterConfigMessage, ObjectStateMessage):
+//            reliable, transient-local, keep last 1 (per object for the
+//            objects, a keyed topic): a late joiner (a viewer, a
 //            reconnecting master) gets the current one at once.
 //
 // Not real-time: a write serialises the sample (allocating) and takes DDS's

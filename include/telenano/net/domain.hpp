@@ -51,6 +51,7 @@ struct TopicNames {
   std::string request;        // rt/<ns>/master/request
   std::string slave_state;    // rt/<ns>/slave/state
   std::string slave_config;   // rt/<ns>/slave/config
+  std::string slave_objects;  // rt/<ns>/slave/objects (one instance per object)
   std::string tip_position;   // rt/<ns>/slave/tip_position (geometry_msgs/PointStamped)
   std::string tip_wrench;     // rt/<ns>/slave/tip_wrench (geometry_msgs/WrenchStamped)
 };

@@ -146,6 +146,24 @@ struct MasterConfigMessage {
   double link_timeout = 0.0;  // [s]
 };
 
+enum class ObjectKind : std::uint8_t { kSphere = 0, kRod = 1 };
+
+// Slave -> everyone, reliable, transient-local, keyed by id
+// (rt/<ns>/slave/objects): one object's state, written when it changes.
+struct ObjectStateMessage {
+  Header header;  // frame "sample"
+  std::uint64_t session = 0;
+  std::uint32_t id = 0;  // spheres first, then rods, then the pieces of broken rods
+  ObjectKind kind = ObjectKind::kSphere;
+  std::uint8_t mode = 0;       // what it does now (0: at rest)
+  bool present = true;         // false: gone
+  Vec3 end0_S = Vec3::Zero();  // sphere: the centre; rod: axis end 0 [m]
+  Vec3 end1_S = Vec3::Zero();  // sphere: the centre; rod: axis end 1 [m]
+  double radius = 0.0;         // [m]
+  std::string material;        // physics materials table name
+  std::uint64_t version = 0;   // this object's change count
+};
+
 // geometry_msgs/PointStamped (rt/<ns>/slave/tip_position).
 struct PointStampedMessage {
   Header header;

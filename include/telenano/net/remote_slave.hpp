@@ -37,6 +37,7 @@
 #include "telenano/net/domain.hpp"
 #include "telenano/net/link_monitor.hpp"
 #include "telenano/net/messages.hpp"
+#include "telenano/net/object_table.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/slave/slave.hpp"
 
@@ -100,6 +101,11 @@ class RemoteSlave final : public slave::Slave {
   std::uint64_t holding_states() const noexcept { return holding_states_.load(std::memory_order_relaxed); }
   // Time from command() to the write on the wire [ns], per command sent.
   const runtime::DurationHistogram& send_delay() const noexcept { return send_delay_; }
+  // Setup or viewer thread (takes what arrived; allocates): the station's
+  // objects as rt/<ns>/slave/objects brought them, and the count of object
+  // states applied so far (it changes whenever the objects do).
+  objects::Scene objects() const;
+  std::uint64_t objects_changes() const;
   // Commands whose echo came back (one round trip measured each).
   std::uint64_t echoed() const noexcept { return monitor_.rtt().count(); }
 
@@ -150,6 +156,9 @@ class RemoteSlave final : public slave::Slave {
   std::unique_ptr<Writer<RequestMessage>> request_writer_;
   std::unique_ptr<Reader<StationConfigMessage>> config_reader_;
   std::unique_ptr<Reader<StateMessage>> state_reader_;
+  mutable std::mutex objects_mutex_;  // the objects' reader and table (viewer threads)
+  std::unique_ptr<Reader<ObjectStateMessage>> objects_reader_;
+  mutable ObjectTable objects_;
   std::atomic<Reader<StateMessage>*> listening_{nullptr};  // what the listener may take from
   std::atomic<bool> stop_{false};
   std::thread thread_;

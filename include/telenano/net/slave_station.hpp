@@ -173,6 +173,7 @@ class SlaveStation {
 
   std::unique_ptr<Writer<StateMessage>> state_writer_;
   std::unique_ptr<Writer<StationConfigMessage>> config_writer_;
+  std::unique_ptr<Writer<ObjectStateMessage>> objects_writer_;  // one keyed instance per object
   std::unique_ptr<Writer<PointStampedMessage>> position_writer_;
   std::unique_ptr<Writer<WrenchStampedMessage>> wrench_writer_;
   std::unique_ptr<Reader<RequestMessage>> request_reader_;

@@ -16,6 +16,7 @@
 #include "telenano/net/domain.hpp"
 #include "telenano/net/link_monitor.hpp"
 #include "telenano/net/messages.hpp"
+#include "telenano/net/object_table.hpp"
 
 namespace telenano::net {
 
@@ -32,10 +33,12 @@ struct WatchStats {
   MasterStateMessage last_master;  // newest master state
   PointStampedMessage last_position;
   WrenchStampedMessage last_wrench;
-  double fz_min = 0.0;          // most attractive Fz in the slave states seen [N]
-  double fz_max = 0.0;          // most repulsive [N]
-  double max_hand_force = 0.0;  // largest |f_DM| in the master states seen [N]
-  LinkSnapshot slave_stream;    // the slave state stream as this viewer received it
+  double fz_min = 0.0;              // most attractive Fz in the slave states seen [N]
+  double fz_max = 0.0;              // most repulsive [N]
+  double max_hand_force = 0.0;      // largest |f_DM| in the master states seen [N]
+  LinkSnapshot slave_stream;        // the slave state stream as this viewer received it
+  std::uint64_t object_states = 0;  // rt/<ns>/slave/objects messages received
+  ObjectTable objects;              // the station's objects as they are now
 };
 
 class Watcher {
@@ -54,6 +57,7 @@ class Watcher {
   void on_position();
   void on_wrench();
   void on_configs();
+  void on_objects();
 
   mutable std::mutex mutex_;
   WatchStats stats_;
@@ -65,6 +69,7 @@ class Watcher {
   std::unique_ptr<Reader<MasterStateMessage>> master_state_reader_;
   std::unique_ptr<Reader<PointStampedMessage>> position_reader_;
   std::unique_ptr<Reader<WrenchStampedMessage>> wrench_reader_;
+  std::unique_ptr<Reader<ObjectStateMessage>> objects_reader_;
 };
 
 }  // namespace telenano::net
