@@ -9,6 +9,7 @@
 
 #include "fixtures.hpp"
 #include "telenano/objects/scene_file.hpp"
+#include "telenano/runtime/recorder.hpp"
 #include "telenano/surface/file_bytes.hpp"
 #include "telenano/surface/read_png.hpp"
 #include "telenano/surface/synthetic.hpp"
@@ -23,7 +24,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path dir = argv[1];
-  for (const char* r : {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "scene"})
+  for (const char* r : {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "scene", "recording"})
     std::filesystem::create_directories(dir / r);
   const surface::HeightMap maps[] = {surface::make_tips({.xres = 8, .yres = 6}),
                                      surface::make_rough({.xres = 5, .yres = 7, .seed = 2}),
@@ -52,6 +53,24 @@ int main(int argc, char** argv) {
   scene.spheres.push_back({Vec3(1e-6, 1.2e-6, 0.0), 25e-9, "gold"});
   scene.rods.push_back({Vec3(0.4e-6, 0.5e-6, 0.0), Vec3(0.9e-6, 0.5e-6, 0.0), 1e-9, "cnt"});
   surface::write_file_bytes(dir / "scene" / "seed_0.toml", test::to_bytes(objects::format_scene(scene)));
+
+  // A session file with a block of each kind: samples, an event, object states.
+  {
+    runtime::Recorder rec(dir / "recording" / "seed_0.tnsess", runtime::RecorderParams{});
+    for (std::uint64_t t = 0; t < 3; ++t) {
+      runtime::LoopSample s;
+      s.tick = t;
+      s.t = 1e-3 * static_cast<double>(t);
+      rec.push(s);
+      runtime::ObjectRecord o;
+      o.tick = t;
+      o.id = static_cast<std::uint32_t>(t);
+      o.radius = 25e-9;
+      rec.push_object(o);
+    }
+    rec.push_event(runtime::make_event(0.0, 0, runtime::EventCode::kNote, 1.0, "seed"));
+    rec.stop();
+  }
   std::cout << "seed corpus written to " << dir.string() << "\n";
   return 0;
 }

@@ -36,20 +36,21 @@ void run_export(const ExportOptions& o) {
     runtime::export_hdf5(rec, out);
   }
   if (o.json) {
-    nlohmann::json doc{{"session", o.session},
-                       {"format", o.csv ? "csv" : "hdf5"},
-                       {"out", out.string()},
-                       {"samples", rec.samples.size()},
-                       {"events", rec.events.size()},
-                       {"blocks", rec.blocks},
-                       {"tail_bytes_dropped", rec.tail_bytes_dropped},
+    nlohmann::json doc{{"session", o.session},          {"format", o.csv ? "csv" : "hdf5"},
+                       {"out", out.string()},           {"samples", rec.samples.size()},
+                       {"events", rec.events.size()},   {"object_records", rec.objects.size()},
+                       {"blocks", rec.blocks},          {"tail_bytes_dropped", rec.tail_bytes_dropped},
                        {"tail_reason", rec.tail_reason}};
     if (!events.empty()) doc["events_out"] = events.string();
+    if (!events.empty() && !rec.objects.empty()) doc["objects_out"] = runtime::objects_csv_path(out).string();
     print_json(doc);
   } else {
     std::cout << "wrote " << out.string() << ": " << rec.samples.size() << " samples, " << rec.events.size()
               << " events";
     if (!events.empty()) std::cout << " (events in " << events.string() << ")";
+    if (!rec.objects.empty())
+      std::cout << ", " << rec.objects.size() << " object states"
+                << (o.csv ? " (in " + runtime::objects_csv_path(out).string() + ")" : std::string());
     std::cout << '\n';
     if (rec.tail_bytes_dropped > 0)
       std::cout << "note: dropped a torn tail of " << rec.tail_bytes_dropped << " bytes (" << rec.tail_reason << ")\n";
@@ -60,8 +61,9 @@ const RegisterCommand kExport("export", [](CLI::App& parent) {
   auto opts = std::make_shared<ExportOptions>();
   auto* cmd = parent.add_subcommand("export", "Convert a recorded session to CSV or HDF5");
   cmd->add_option("session", opts->session, "Session file written by the recorder")->required();
-  auto* csv = cmd->add_flag("--csv", opts->csv, "Write CSV (samples; events in <out>.events.csv)");
-  auto* hdf5 = cmd->add_flag("--hdf5", opts->hdf5, "Write HDF5 (/samples, /events)");
+  auto* csv = cmd->add_flag("--csv", opts->csv,
+                            "Write CSV (samples; events in <out>.events.csv, objects in <out>.objects.csv)");
+  auto* hdf5 = cmd->add_flag("--hdf5", opts->hdf5, "Write HDF5 (/samples, /events, /objects)");
   csv->excludes(hdf5);
   cmd->add_option("--out", opts->out, "Output file (default: SESSION with .csv or .h5)");
   cmd->add_flag("--json", opts->json, "Print a JSON summary");

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -29,7 +30,11 @@ void write_all(int fd, const unsigned char* data, std::size_t size, const std::s
 }  // namespace
 
 Recorder::Recorder(const std::filesystem::path& path, const RecorderParams& params)
-    : path_(path), params_(params), samples_(params.sample_capacity), events_(params.event_capacity) {
+    : path_(path),
+      params_(params),
+      samples_(params.sample_capacity),
+      events_(params.event_capacity),
+      objects_(params.object_capacity) {
   require_open_interval("flush_period", params_.flush_period, 0.0, 0.05 + 1e-12);
   require_positive("sample_rate", params_.sample_rate);
   recfmt::FileHeader fh;
@@ -40,9 +45,11 @@ Recorder::Recorder(const std::filesystem::path& path, const RecorderParams& para
   unsigned char h[recfmt::kHeaderSize];
   recfmt::encode_header(fh, h);  // checks the description before the file is made
   sample_buffer_.resize(samples_.capacity());
-  event_buffer_.resize(events_.capacity() + 1);  // + the writer's own drop report
-  staging_.resize(recfmt::kBlockHeaderSize + sample_buffer_.size() * sizeof(LoopSample) +
-                  event_buffer_.size() * sizeof(EventRecord));
+  event_buffer_.resize(events_.capacity() + 2);  // + the writer's own drop reports
+  object_buffer_.resize(objects_.capacity());
+  staging_.resize(recfmt::kBlockHeaderSize +
+                  std::max({sample_buffer_.size() * sizeof(LoopSample), event_buffer_.size() * sizeof(EventRecord),
+                            object_buffer_.size() * sizeof(ObjectRecord)}));
 
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd_ < 0) throw FileError(path_.string(), std::string("cannot create: ") + std::strerror(errno));
@@ -102,6 +109,12 @@ bool Recorder::push_event(const EventRecord& event) noexcept {
   return false;
 }
 
+bool Recorder::push_object(const ObjectRecord& object) noexcept {
+  if (objects_.push(object)) return true;
+  dropped_objects_.fetch_add(1, std::memory_order_relaxed);
+  return false;
+}
+
 void Recorder::run() {
   const auto period = std::chrono::duration<double>(params_.flush_period);
   std::unique_lock<std::mutex> lock(mutex_);
@@ -127,8 +140,17 @@ void Recorder::drain() {
                   sizeof(LoopSample));
       samples_written_.store(first + n, std::memory_order_relaxed);
     }
+    // Object records before the events, which may report their loss.
+    std::size_t k = 0;
+    while (k < object_buffer_.size() && objects_.pop(object_buffer_[k])) ++k;
+    if (k > 0) {
+      const std::uint64_t first = objects_written_.load(std::memory_order_relaxed);
+      write_block(static_cast<std::uint32_t>(recfmt::BlockKind::kObjects), first, object_buffer_.data(), k,
+                  sizeof(ObjectRecord));
+      objects_written_.store(first + k, std::memory_order_relaxed);
+    }
     std::size_t m = 0;
-    while (m + 1 < event_buffer_.size() && events_.pop(event_buffer_[m])) ++m;
+    while (m + 2 < event_buffer_.size() && events_.pop(event_buffer_[m])) ++m;
     const std::uint64_t dropped = dropped_samples_.load(std::memory_order_relaxed);
     if (dropped != dropped_reported_) {
       const double t = n > 0 ? sample_buffer_[n - 1].t : 0.0;
@@ -136,6 +158,14 @@ void Recorder::drain() {
       event_buffer_[m++] = make_event(t, tick, EventCode::kSamplesDropped,
                                       static_cast<double>(dropped - dropped_reported_), "sample ring full");
       dropped_reported_ = dropped;
+    }
+    const std::uint64_t lost = dropped_objects_.load(std::memory_order_relaxed);
+    if (lost != dropped_objects_reported_) {
+      const double t = n > 0 ? sample_buffer_[n - 1].t : 0.0;
+      const std::uint64_t tick = n > 0 ? sample_buffer_[n - 1].tick : 0;
+      event_buffer_[m++] = make_event(t, tick, EventCode::kObjectsDropped,
+                                      static_cast<double>(lost - dropped_objects_reported_), "object ring full");
+      dropped_objects_reported_ = lost;
     }
     if (m > 0) {
       const std::uint64_t first = events_written_.load(std::memory_order_relaxed);

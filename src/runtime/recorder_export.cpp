@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/physics/materials.hpp"
 
 #if TELENANO_HAVE_HDF5
 #include <hdf5.h>
@@ -64,6 +65,12 @@ std::string csv_text(const char* text) {
   }
   return out + "\"";
 }
+// The materials table's name of index `i` ("?" outside it: a damaged record).
+std::string material_name(std::uint16_t i) {
+  const auto table = physics::materials();
+  return i < table.size() ? std::string(table[i].name) : std::string("?");
+}
+
 }  // namespace
 
 std::filesystem::path export_csv(const Recording& rec, const std::filesystem::path& out) {
@@ -98,7 +105,26 @@ std::filesystem::path export_csv(const Recording& rec, const std::filesystem::pa
     e << fmt::format("{:.17g},{},{},{:.17g},{}\n", ev.t, ev.tick, ev.code, ev.value, csv_text(ev.text));
   e.close();
   if (!e) throw FileError(events.string(), "write failed");
+  if (!rec.objects.empty()) export_objects_csv(rec, objects_csv_path(out));
   return events;
+}
+
+std::filesystem::path objects_csv_path(const std::filesystem::path& out) {
+  std::filesystem::path p = out;
+  return p.replace_extension(".objects.csv");
+}
+
+void export_objects_csv(const Recording& rec, const std::filesystem::path& out) {
+  std::ofstream f(out);
+  if (!f) throw FileError(out.string(), "cannot create CSV file");
+  f << "t,tick,id,kind,mode,present,x0,y0,z0,x1,y1,z1,radius,peak_strain,material\n";
+  for (const ObjectRecord& o : rec.objects)
+    f << fmt::format("{:.17g},{},{},{},{},{},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{}\n", o.t,
+                     o.tick, o.id, o.kind == 0 ? "sphere" : "rod", o.mode, o.present, o.end0_S[0], o.end0_S[1],
+                     o.end0_S[2], o.end1_S[0], o.end1_S[1], o.end1_S[2], o.radius, o.peak_strain,
+                     material_name(o.material));
+  f.close();
+  if (!f) throw FileError(out.string(), "write failed");
 }
 
 #if TELENANO_HAVE_HDF5
@@ -241,6 +267,30 @@ void export_hdf5(const Recording& rec, const std::filesystem::path& out) {
     for (std::size_t i = 0; i < m; ++i)
       std::memcpy(text.data() + i * sizeof(EventRecord::text), rec.events[i].text, sizeof(EventRecord::text));
     w.dataset(g.get(), "text", type.get(), text.data(), m, 1, nullptr);
+  }
+  {
+    const H5Id g = w.group("objects");
+    w.time_columns(g.get(), rec.objects);
+    w.column<std::uint32_t>(g.get(), "id", H5T_NATIVE_UINT32, rec.objects, [](const ObjectRecord& o) { return o.id; });
+    w.column<std::uint8_t>(g.get(), "kind", H5T_NATIVE_UINT8, rec.objects,
+                           [](const ObjectRecord& o) { return o.kind; });
+    w.column<std::uint8_t>(g.get(), "mode", H5T_NATIVE_UINT8, rec.objects,
+                           [](const ObjectRecord& o) { return o.mode; });
+    w.column<std::uint8_t>(g.get(), "present", H5T_NATIVE_UINT8, rec.objects,
+                           [](const ObjectRecord& o) { return o.present; });
+    const std::size_t k = rec.objects.size();
+    std::vector<double> ends(3 * k);
+    for (const auto end : {&ObjectRecord::end0_S, &ObjectRecord::end1_S}) {
+      for (std::size_t i = 0; i < k; ++i)
+        for (std::size_t c = 0; c < 3; ++c) ends[3 * i + c] = (rec.objects[i].*end)[c];
+      w.dataset(g.get(), end == &ObjectRecord::end0_S ? "end0" : "end1", H5T_NATIVE_DOUBLE, ends.data(), k, 3, "m");
+    }
+    w.column<double>(
+        g.get(), "radius", H5T_NATIVE_DOUBLE, rec.objects, [](const ObjectRecord& o) { return o.radius; }, "m");
+    w.column<double>(g.get(), "peak_strain", H5T_NATIVE_DOUBLE, rec.objects,
+                     [](const ObjectRecord& o) { return o.peak_strain; });
+    w.column<std::uint16_t>(g.get(), "material", H5T_NATIVE_UINT16, rec.objects,
+                            [](const ObjectRecord& o) { return o.material; });
   }
   w.check_status(H5Fflush(w.file(), H5F_SCOPE_GLOBAL), "flush");
 }

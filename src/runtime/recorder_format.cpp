@@ -6,6 +6,7 @@
 #include "byte_io.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/runtime/loop_sample.hpp"
+#include "telenano/runtime/object_record.hpp"
 
 namespace telenano::runtime::recfmt {
 namespace {
@@ -45,6 +46,8 @@ void encode_header(const FileHeader& fh, unsigned char* out) {
   detail::put<std::uint32_t>(h, hd::kHeaderSizeAt, static_cast<std::uint32_t>(kHeaderSize));
   detail::put<std::uint32_t>(h, hd::kSampleSizeAt, static_cast<std::uint32_t>(sizeof(LoopSample)));
   detail::put<std::uint32_t>(h, hd::kEventSizeAt, static_cast<std::uint32_t>(sizeof(EventRecord)));
+  if (fh.version >= 2)
+    detail::put<std::uint32_t>(h, hd::kObjectSizeAt, static_cast<std::uint32_t>(sizeof(ObjectRecord)));
   detail::put<double>(h, hd::kSampleRateAt, fh.sample_rate);
   detail::put<std::int64_t>(h, hd::kCreatedAt, fh.created_unix_ns);
   std::memcpy(h + hd::kDescriptionAt, fh.description.data(), fh.description.size());
@@ -63,17 +66,20 @@ FileHeader decode_header(const unsigned char* h, std::size_t size, const std::st
     throw FormatError(file, kFormat, "endianness tag at offset 12 does not match this machine");
   FileHeader fh;
   fh.version = detail::get<std::uint32_t>(h, hd::kVersionAt);
-  if (fh.version != kVersion)
+  if (fh.version != 1 && fh.version != kVersion)
     throw FormatError(file, kFormat,
-                      "version " + std::to_string(fh.version) + " at offset 8 is not supported (expected 1)");
+                      "version " + std::to_string(fh.version) + " at offset 8 is not supported (expected 1 or 2)");
   const auto header_size = detail::get<std::uint32_t>(h, hd::kHeaderSizeAt);
   const auto sample_size = detail::get<std::uint32_t>(h, hd::kSampleSizeAt);
   const auto event_size = detail::get<std::uint32_t>(h, hd::kEventSizeAt);
-  if (header_size != kHeaderSize || sample_size != sizeof(LoopSample) || event_size != sizeof(EventRecord))
+  const auto object_size = detail::get<std::uint32_t>(h, hd::kObjectSizeAt);
+  const std::uint32_t want_object = fh.version >= 2 ? static_cast<std::uint32_t>(sizeof(ObjectRecord)) : 0u;
+  if (header_size != kHeaderSize || sample_size != sizeof(LoopSample) || event_size != sizeof(EventRecord) ||
+      object_size != want_object)
     throw FormatError(file, kFormat,
                       "record sizes (header " + std::to_string(header_size) + ", sample " +
-                          std::to_string(sample_size) + ", event " + std::to_string(event_size) +
-                          ") do not match this build");
+                          std::to_string(sample_size) + ", event " + std::to_string(event_size) + ", object " +
+                          std::to_string(object_size) + ") do not match this build");
   fh.sample_rate = detail::get<double>(h, hd::kSampleRateAt);
   fh.created_unix_ns = detail::get<std::int64_t>(h, hd::kCreatedAt);
   const char* desc = reinterpret_cast<const char*>(h + hd::kDescriptionAt);

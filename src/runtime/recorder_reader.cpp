@@ -10,6 +10,18 @@
 
 namespace telenano::runtime {
 
+namespace {
+
+// `count` records of a block's payload after those already read.
+template <class R>
+void append(std::vector<R>& records, const unsigned char* data, std::size_t count) {
+  const std::size_t old = records.size();
+  records.resize(old + count);
+  std::memcpy(records.data() + old, data, count * sizeof(R));
+}
+
+}  // namespace
+
 bool looks_like_recording(const std::filesystem::path& path) noexcept {
   std::ifstream in(path, std::ios::binary);
   char magic[8] = {};
@@ -22,8 +34,10 @@ Recording read_recording(const std::filesystem::path& path) {
   if (!in) throw FileError(path.string(), "cannot open session file");
   const std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw FileError(path.string(), "read error");
-  const std::string file = path.string();
+  return parse_recording(bytes, path.string());
+}
 
+Recording parse_recording(std::span<const unsigned char> bytes, const std::string& file) {
   const recfmt::FileHeader fh = recfmt::decode_header(bytes.data(), bytes.size(), file);
   Recording r;
   r.version = fh.version;
@@ -63,6 +77,9 @@ Recording read_recording(const std::filesystem::path& path) {
     } else if (kind == static_cast<std::uint32_t>(recfmt::BlockKind::kEvents)) {
       record_size = sizeof(EventRecord);
       expected_first = r.events.size();
+    } else if (kind == static_cast<std::uint32_t>(recfmt::BlockKind::kObjects) && r.version >= 2) {
+      record_size = sizeof(ObjectRecord);
+      expected_first = r.objects.size();
     } else {
       fail("unknown block kind " + std::to_string(kind));
       break;
@@ -82,14 +99,12 @@ Recording read_recording(const std::filesystem::path& path) {
       fail("payload CRC mismatch");
       break;
     }
-    if (record_size == sizeof(LoopSample)) {
-      const std::size_t old = r.samples.size();
-      r.samples.resize(old + count);
-      std::memcpy(r.samples.data() + old, data, payload);
+    if (kind == static_cast<std::uint32_t>(recfmt::BlockKind::kSamples)) {
+      append(r.samples, data, count);
+    } else if (kind == static_cast<std::uint32_t>(recfmt::BlockKind::kEvents)) {
+      append(r.events, data, count);
     } else {
-      const std::size_t old = r.events.size();
-      r.events.resize(old + count);
-      std::memcpy(r.events.data() + old, data, payload);
+      append(r.objects, data, count);
     }
     ++r.blocks;
     at += recfmt::kBlockHeaderSize + payload;

@@ -1,12 +1,15 @@
 #include "telenano/runtime/recorder_export.hpp"
-#include "temp_path.hpp"
 
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include <gtest/gtest.h>
+
+#include "telenano/physics/materials.hpp"
+#include "temp_path.hpp"
 
 #if TELENANO_HAVE_HDF5
 #include <hdf5.h>
@@ -30,6 +33,24 @@ Recording small_recording() {
     r.samples.push_back(s);
   }
   r.events.push_back(make_event(0.0, 0, EventCode::kNote, 2.5, "say \"hi\""));
+  return r;
+}
+
+Recording with_objects() {
+  Recording r = small_recording();
+  r.version = 2;
+  ObjectRecord o;
+  o.t = 1e-3;
+  o.tick = 1;
+  o.id = 3;
+  o.kind = 1;
+  o.mode = 4;
+  o.end0_S = {1e-6, 2e-6, 1e-9};
+  o.end1_S = {1.5e-6, 2e-6, 1e-9};
+  o.radius = 1e-9;
+  o.peak_strain = 0.01;
+  o.material = static_cast<std::uint16_t>(physics::materials().size() - 1);
+  r.objects.push_back(o);
   return r;
 }
 
@@ -57,7 +78,52 @@ TEST(RecorderExport, CsvHasAHeaderAndOneRowPerTickAtFullPrecision) {
   std::filesystem::remove(events);
 }
 
+TEST(RecorderExport, ObjectStatesGoToTheirOwnCsvWithTheMaterialsName) {
+  const auto out = test::temp_path("export-objects.csv");
+  const auto events = export_csv(with_objects(), out);
+  const auto objects = objects_csv_path(out);
+  EXPECT_EQ(objects.filename().string(), out.stem().string() + ".objects.csv");
+  std::ifstream in(objects);
+  std::string header, row, extra;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header, "t,tick,id,kind,mode,present,x0,y0,z0,x1,y1,z1,radius,peak_strain,material");
+  const std::string last(physics::materials().back().name);
+  EXPECT_EQ(row,
+            "0.001,1,3,rod,4,1,9.9999999999999995e-07,1.9999999999999999e-06,1.0000000000000001e-09,"
+            "1.5e-06,1.9999999999999999e-06,1.0000000000000001e-09,1.0000000000000001e-09,0.01," +
+                last)
+      << row;
+  // Without objects there is no objects file.
+  std::filesystem::remove(objects);
+  export_csv(small_recording(), out);
+  EXPECT_FALSE(std::filesystem::exists(objects));
+  std::filesystem::remove(out);
+  std::filesystem::remove(events);
+}
+
 #if TELENANO_HAVE_HDF5
+TEST(RecorderExport, Hdf5HoldsTheObjectStates) {
+  const auto out = test::temp_path("export-objects.h5");
+  export_hdf5(with_objects(), out);
+  const hid_t f = H5Fopen(out.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(f, 0);
+  const hid_t d = H5Dopen2(f, "/objects/end1", H5P_DEFAULT);
+  ASSERT_GE(d, 0);
+  double e[3] = {};
+  ASSERT_GE(H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, e), 0);
+  EXPECT_EQ(e[0], 1.5e-6);
+  H5Dclose(d);
+  const hid_t id = H5Dopen2(f, "/objects/id", H5P_DEFAULT);
+  std::uint32_t ids[1] = {0};
+  ASSERT_GE(H5Dread(id, H5T_NATIVE_UINT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids), 0);
+  EXPECT_EQ(ids[0], 3u);
+  H5Dclose(id);
+  H5Fclose(f);
+  std::filesystem::remove(out);
+}
+
 TEST(RecorderExport, Hdf5ReadsBackWithTheHdf5Library) {
   ASSERT_TRUE(has_hdf5());
   const auto out = test::temp_path("export.h5");

@@ -53,7 +53,7 @@ TEST(RecorderFormat, HeaderLayoutIsFixed) {
   encode_header(example(), bytes);
   std::uint32_t u = 0;
   std::memcpy(&u, bytes + 8, 4);
-  EXPECT_EQ(u, 1u);  // version
+  EXPECT_EQ(u, 2u);  // version
   std::memcpy(&u, bytes + 12, 4);
   EXPECT_EQ(u, 0x01020304u);  // endianness tag
   std::memcpy(&u, bytes + 16, 4);
@@ -62,6 +62,8 @@ TEST(RecorderFormat, HeaderLayoutIsFixed) {
   EXPECT_EQ(u, 192u);  // sizeof(LoopSample)
   std::memcpy(&u, bytes + 24, 4);
   EXPECT_EQ(u, 72u);  // sizeof(EventRecord)
+  std::memcpy(&u, bytes + 28, 4);
+  EXPECT_EQ(u, 96u);  // sizeof(ObjectRecord), since version 2
   double rate = 0.0;
   std::memcpy(&rate, bytes + 32, 8);
   EXPECT_EQ(rate, 2500.0);
@@ -101,10 +103,21 @@ TEST(RecorderFormat, ADamagedHeaderIsRefused) {
 
 TEST(RecorderFormat, AnotherVersionOrRecordSizeIsRefused) {
   FileHeader h = example();
-  h.version = 2;
+  h.version = 3;
   unsigned char bytes[kHeaderSize];
   encode_header(h, bytes);
-  EXPECT_NE(decode_error(bytes, kHeaderSize).find("version 2"), std::string::npos);
+  EXPECT_NE(decode_error(bytes, kHeaderSize).find("version 3"), std::string::npos);
+  // Version 1 (before object records) still opens: its object size is 0.
+  h.version = 1;
+  encode_header(h, bytes);
+  EXPECT_EQ(decode_header(bytes, kHeaderSize, "v1.tnsess").version, 1u);
+  // A version 2 header whose object size is not this build's is refused.
+  encode_header(example(), bytes);
+  const std::uint32_t other_object = 64;
+  std::memcpy(bytes + header::kObjectSizeAt, &other_object, 4);
+  const std::uint32_t crc2 = crc32(bytes, header::kCrcAt);
+  std::memcpy(bytes + header::kCrcAt, &crc2, 4);
+  EXPECT_NE(decode_error(bytes, kHeaderSize).find("object 64"), std::string::npos);
 
   encode_header(example(), bytes);
   const std::uint32_t other = 200;

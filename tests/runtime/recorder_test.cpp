@@ -1,16 +1,17 @@
 #include "telenano/runtime/recorder.hpp"
 
-#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cstring>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "telenano/core/alloc_guard.hpp"
 #include "telenano/core/error.hpp"
@@ -59,6 +60,73 @@ TEST(Recorder, RoundTripsSamplesAndEventsBitForBit) {
   ASSERT_EQ(r.events.size(), 2u);
   EXPECT_STREQ(r.events[0].text, "hello");
   EXPECT_EQ(r.events[1].code, static_cast<std::uint32_t>(EventCode::kSessionStop));
+  std::filesystem::remove(path);
+}
+
+ObjectRecord object_at(std::uint64_t tick, std::uint32_t id) {
+  ObjectRecord o;
+  o.t = 1e-3 * static_cast<double>(tick);
+  o.tick = tick;
+  o.id = id;
+  o.kind = id % 2 == 0 ? 0 : 1;
+  o.mode = 2;
+  o.end0_S = {1e-6 + 1e-9 * static_cast<double>(tick), 2e-6, 25e-9};
+  o.end1_S = o.kind == 0 ? o.end0_S : Triple{3e-6, 2e-6, 1e-9};
+  o.radius = 25e-9;
+  o.peak_strain = 1e-3 * static_cast<double>(id);
+  o.material = 11;
+  return o;
+}
+
+TEST(Recorder, ObjectStatesRoundTripBitForBitBesideTheSamples) {
+  const auto path = test::temp_path("objects.tnsess");
+  {
+    Recorder rec(path, RecorderParams{});
+    rec.start();
+    for (std::uint64_t i = 0; i < 3000; ++i) {
+      while (!rec.push(numbered(i, 1000.0))) std::this_thread::yield();
+      if (i % 3 == 0) {
+        while (!rec.push_object(object_at(i, static_cast<std::uint32_t>(i % 7)))) std::this_thread::yield();
+      }
+    }
+    rec.stop();
+    EXPECT_EQ(rec.objects_written(), 1000u);
+    EXPECT_EQ(rec.dropped_objects(), 0u);
+  }
+  const Recording r = read_recording(path);
+  EXPECT_EQ(r.version, 2u);
+  ASSERT_EQ(r.samples.size(), 3000u);
+  ASSERT_EQ(r.objects.size(), 1000u);
+  EXPECT_EQ(r.tail_bytes_dropped, 0u);
+  for (std::uint64_t k = 0; k < 1000; ++k) {
+    const ObjectRecord want = object_at(3 * k, static_cast<std::uint32_t>((3 * k) % 7));
+    ASSERT_EQ(std::memcmp(&r.objects[k], &want, sizeof(ObjectRecord)), 0) << k;
+  }
+  std::filesystem::remove(path);
+}
+
+TEST(Recorder, AFullObjectRingIsCountedAndRecordedAsAnEvent) {
+  const auto path = test::temp_path("objects-drop.tnsess");
+  {
+    RecorderParams p;
+    p.object_capacity = 8;
+    Recorder rec(path, p);  // not started: nothing drains the ring
+    ASSERT_TRUE(alloc_hook_installed());
+    int accepted = 0;
+    {
+      AllocationGuard guard;
+      for (std::uint32_t i = 0; i < 20; ++i) accepted += rec.push_object(object_at(i, i)) ? 1 : 0;
+      EXPECT_EQ(guard.count(), 0u);
+    }
+    EXPECT_LT(accepted, 20);
+    EXPECT_EQ(rec.dropped_objects(), static_cast<std::uint64_t>(20 - accepted));
+    rec.stop();
+  }
+  const Recording r = read_recording(path);
+  bool reported = false;
+  for (const EventRecord& e : r.events)
+    reported = reported || e.code == static_cast<std::uint32_t>(EventCode::kObjectsDropped);
+  EXPECT_TRUE(reported);
   std::filesystem::remove(path);
 }
 

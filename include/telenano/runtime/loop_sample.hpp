@@ -51,6 +51,7 @@ enum class EventCode : std::uint32_t {
   kWatchdog = 5,
   kSamplesDropped = 6,  // value = samples lost because the ring was full
   kNote = 7,            // free text
+  kObjectsDropped = 8,  // value = object records lost because the ring was full
 };
 
 struct EventRecord {

@@ -4,8 +4,10 @@
 //   t,tick,p_DM_x,p_DM_y,p_DM_z,v_DM_x,...,f_DM_z,deflection,passivity_energy,
 //   buttons,flags,contact,device_status,control_status
 // (17 significant digits, SI), and beside it `<name>.events.csv` with
-//   t,tick,code,value,text.
-// HDF5 (when built with it, has_hdf5()): groups /samples and /events with
+//   t,tick,code,value,text
+// and, when the session has objects, `<name>.objects.csv` with
+//   t,tick,id,kind,mode,present,x0,y0,z0,x1,y1,z1,radius,peak_strain,material.
+// HDF5 (when built with it, has_hdf5()): groups /samples, /events and /objects with
 // one dataset per field (N, or N x 3 for vectors), each with a "unit"
 // attribute, and root attributes format_version, sample_rate,
 // created_unix_ns, description, tail_bytes_dropped.
@@ -20,6 +22,11 @@ namespace telenano::runtime {
 // Writes the samples CSV to `out` and the events CSV next to it; returns the
 // events file's path. Throws FileError.
 std::filesystem::path export_csv(const Recording& recording, const std::filesystem::path& out);
+
+// The objects CSV beside `out`, and its writer (export_csv calls it when
+// the recording holds objects). Throws FileError.
+std::filesystem::path objects_csv_path(const std::filesystem::path& out);
+void export_objects_csv(const Recording& recording, const std::filesystem::path& out);
 
 // Whether this build can write HDF5.
 bool has_hdf5() noexcept;

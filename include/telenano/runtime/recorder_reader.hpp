@@ -8,11 +8,13 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "telenano/master/replay_device.hpp"
 #include "telenano/runtime/loop_sample.hpp"
+#include "telenano/runtime/object_record.hpp"
 
 namespace telenano::runtime {
 
@@ -23,6 +25,7 @@ struct Recording {
   std::string description;               // header text
   std::vector<LoopSample> samples;       // in tick order
   std::vector<EventRecord> events;       // in order of recording
+  std::vector<ObjectRecord> objects;     // object states, in order of recording (version 2)
   std::size_t blocks = 0;                // blocks accepted
   std::uint64_t file_bytes = 0;          // size of the file
   std::uint64_t tail_bytes_dropped = 0;  // bytes after the last good block (0 for a cleanly closed file)
@@ -32,6 +35,9 @@ struct Recording {
 // Throws FileError when the file cannot be read, FormatError naming the file
 // and the field when it is not a telenano session or its header is damaged.
 Recording read_recording(const std::filesystem::path& path);
+
+// The same for a session file's bytes; `file` names it in messages.
+Recording parse_recording(std::span<const unsigned char> bytes, const std::string& file);
 
 // Cheap check used by format detection: the first 8 bytes are the magic.
 bool looks_like_recording(const std::filesystem::path& path) noexcept;
