@@ -1,3 +1,4 @@
 # The slave speaks the controller's command and sensor types (control/teleop_types.hpp)
 # and applies eq. 10 locally with control::pd_stage_force.
-telenano_add_module(NAME slave DEPS telenano::physics telenano::surface telenano::control)
+# It pushes the nano-objects of the objects module (docs/slave.md, "Objects").
+telenano_add_module(NAME slave DEPS telenano::physics telenano::surface telenano::control telenano::objects)

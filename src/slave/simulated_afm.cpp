@@ -114,6 +114,10 @@ SimulatedAfm::SimulatedAfm(const SimulatedAfmParameters& params, const surface::
 void SimulatedAfm::reset(const Vec3& p_fine) {
   stage_state_ = stage_.make_state(p_fine);
   tip_ = TipInteractionState{};
+  object_.force_S = Vec3::Zero();
+  object_.contact = ContactOutput{};
+  object_.warm_start = ContactWarmStart{};
+  object_.geometry = objects::ObjectContact{};
   rng_.reseed(p_.seed);
   setpoint_ = stage_.fine_position(stage_state_);
   x_hold_ = setpoint_.x();
@@ -170,8 +174,13 @@ void SimulatedAfm::command(const control::StageCommand& cmd) noexcept {
 }
 
 SimulatedAfmTruth SimulatedAfm::truth() const noexcept {
-  return {stage_.base_position(stage_state_), &tip_.output, &tip_.counters, &stage_state_,
-          mode_ ? &mode_state_ : nullptr};
+  return {stage_.base_position(stage_state_),
+          &tip_.output,
+          &tip_.counters,
+          &stage_state_,
+          mode_ ? &mode_state_ : nullptr,
+          world_,
+          world_ ? &object_ : nullptr};
 }
 
 void SimulatedAfm::substep(double h) noexcept {
@@ -243,7 +252,15 @@ void SimulatedAfm::substep(double h) noexcept {
     // The last substep of a step is timed for the loop-time table (two clock
     // reads through the vDSO, no system call).
     const auto t0 = time_force_ ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
-    interaction_.step(*map_, stage_.base_position(stage_state_), stage_.fine_velocity(stage_state_), tip_);
+    if (world_) {
+      // Gauss-Seidel: the surface under the object's last force, then the
+      // object under the surface's (docs/slave.md, "Objects").
+      interaction_.step_with_object(*map_, stage_.base_position(stage_state_), stage_.fine_velocity(stage_state_),
+                                    object_.force_S, tip_);
+      solve_object_contact(h);
+    } else {
+      interaction_.step(*map_, stage_.base_position(stage_state_), stage_.fine_velocity(stage_state_), tip_);
+    }
     if (time_force_)
       force_ns_ = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
     normal_deflection = interaction_.normal_deflection(tip_.output.f_T_S);

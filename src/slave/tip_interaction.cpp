@@ -28,7 +28,17 @@ TipInteraction::TipInteraction(const TipInteractionParameters& params, const phy
 
 void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S,
                           TipInteractionState& s) const noexcept {
-  solve(map, b_S, v_S, C_, Vec3::Zero(), s);
+  solve<false>(map, b_S, v_S, C_, Vec3::Zero(), Vec3::Zero(), s);
+}
+
+void TipInteraction::step_with_object(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S,
+                                      const Vec3& f_object_S, TipInteractionState& s) const noexcept {
+  if (!f_object_S.allFinite()) {
+    s.output.jumped_in = s.output.jumped_off = false;
+    ++s.counters.non_finite_inputs;
+    return;
+  }
+  solve<true>(map, b_S, v_S, C_, Vec3::Zero(), f_object_S, s);
 }
 
 void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const TipCoupling& coupling,
@@ -38,11 +48,12 @@ void TipInteraction::step(const surface::HeightMap& map, const Vec3& b_S, const 
     ++s.counters.non_finite_inputs;
     return;
   }
-  solve(map, b_S, v_S, coupling.compliance, coupling.p_BT_free_S, s);
+  solve<false>(map, b_S, v_S, coupling.compliance, coupling.p_BT_free_S, Vec3::Zero(), s);
 }
 
+template <bool kWithObject>
 void TipInteraction::solve(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const Eigen::Matrix3d& C,
-                           const Vec3& p_BT_free, TipInteractionState& s) const noexcept {
+                           const Vec3& p_BT_free, const Vec3& f_object, TipInteractionState& s) const noexcept {
   TipInteractionOutput& out = s.output;
   out.jumped_in = out.jumped_off = false;
   if (!b_S.allFinite() || !v_S.allFinite()) {
@@ -63,10 +74,18 @@ void TipInteraction::solve(const surface::HeightMap& map, const Vec3& b_S, const
   // The gap is linear in the tip position along n near q: g = g0 + c_nn f_n,
   // with the lateral force's coupling in g0.
   const double c = n.dot(C * n);
-  const double g0 = cp.separation - n.dot(p_BT_pred - p_BT_free) + n.dot(C * out.friction_S);
+  // With an object, the predicted deflection holds its force (in f_T_S)
+  // and so does the deflection at zero surface normal force.
+  double g0 = 0.0;
+  if constexpr (kWithObject) {
+    g0 = cp.separation - n.dot(p_BT_pred - p_BT_free) + n.dot(C * (out.friction_S + f_object));
+  } else {
+    g0 = cp.separation - n.dot(p_BT_pred - p_BT_free) + n.dot(C * out.friction_S);
+  }
   const double fn = contact_.settle(g0, c, out, s.warm_start, s.counters).f;
   const Vec3 ft = contact_.friction(v_S, n, fn, out.md.attached);
-  const Vec3 f = fn * n + ft;
+  Vec3 f = fn * n + ft;
+  if constexpr (kWithObject) f += f_object;
   out.gap_undeflected = g0;
   out.compliance_nn = c;
   out.friction_S = ft;

@@ -25,8 +25,10 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "telenano/control/pd_controller.hpp"
+#include "telenano/objects/object_world.hpp"
 #include "telenano/physics/cantilever.hpp"
 #include "telenano/slave/cantilever_mode.hpp"
 #include "telenano/slave/force_sensor.hpp"
@@ -79,6 +81,17 @@ struct SimulatedAfmParameters {
   std::uint64_t seed = 1;  // noise seed
 };
 
+// The tip's contact with the object nearest it (docs/slave.md, "Objects").
+struct ObjectTipContact {
+  objects::ObjectContact geometry;  // the object, its closest point, normal and gap
+  ContactOutput contact;            // its MD state, gap, normal force (> 0 repulsive)
+  ContactWarmStart warm_start;
+  ContactCounters counters;     // never reset
+  Vec3 force_S = Vec3::Zero();  // the object's force on the tip [N]
+  double load_stiffness = 0.0;  // tip compliance in series with the contact's [N/m]
+  std::size_t model = 0;        // which tip-object MD pair
+};
+
 // Ground truth of the simulation, for tests, the viewer and the deformation
 // model (a real instrument has no such thing).
 struct SimulatedAfmTruth {
@@ -86,7 +99,9 @@ struct SimulatedAfmTruth {
   const TipInteractionOutput* tip = nullptr;             // contact state, gap, force, tip apex
   const TipInteractionCounters* tip_counters = nullptr;  // jumps, force evaluations, searches
   const PiezoStageState* stage = nullptr;
-  const CantileverModeState* mode = nullptr;  // the flexural mode; null for the quasi-static cantilever
+  const CantileverModeState* mode = nullptr;         // the flexural mode; null for the quasi-static cantilever
+  const objects::ObjectWorld* objects = nullptr;     // the objects attached; null without
+  const ObjectTipContact* object_contact = nullptr;  // the tip-object contact; null without objects
 };
 
 class SimulatedAfm final : public Slave {
@@ -128,6 +143,16 @@ class SimulatedAfm final : public Slave {
   // ring-down. Throws InvalidParameter ("cantilever_mode.enabled" when the
   // mode is off, "deflection", "velocity" when not finite).
   void set_mode_state(double deflection, double velocity);
+  // Setup: objects the tip pushes (docs/slave.md, "Objects"); nullptr
+  // detaches them. Builds one tip-object Maugis-Dugdale pair per material
+  // and radius in the world (R* = R_t R_p / (R_t + R_p), the tip's E and nu
+  // and the object's, w from the combined Hamaker constant, the tip's z0).
+  // The world must outlive the slave or be detached. Throws InvalidParameter
+  // ("cantilever_mode.enabled": objects need the quasi-static cantilever;
+  // "objects.tip_radius" when it is not the interaction's contact radius).
+  void attach_objects(objects::ObjectWorld* world);
+  const objects::ObjectWorld* objects() const noexcept { return world_; }
+
   // Real-time: send the coarse stage towards `target` in S [m] (clamped to its range).
   void move_coarse(const Vec3& target) noexcept;
 
@@ -142,6 +167,14 @@ class SimulatedAfm final : public Slave {
 
  private:
   void substep(double h) noexcept;
+  void solve_object_contact(double h) noexcept;
+  std::size_t object_model(std::uint16_t material, double radius) const noexcept;
+
+  struct ObjectContactModel {
+    std::uint16_t material;
+    double radius;  // the object's [m]
+    AdhesiveContact contact;
+  };
 
   SimulatedAfmParameters p_;
   physics::Cantilever cantilever_;
@@ -164,8 +197,11 @@ class SimulatedAfm final : public Slave {
   SlaveReading reading_;
   SlaveStatus status_;
   std::uint32_t pending_flags_ = 0;  // command() flags carried into the next step
-  bool time_force_ = false;          // time this substep's force calculation
-  std::int64_t force_ns_ = -1;       // the last one timed [ns]
+  objects::ObjectWorld* world_ = nullptr;
+  std::vector<ObjectContactModel> object_models_;
+  ObjectTipContact object_;
+  bool time_force_ = false;     // time this substep's force calculation
+  std::int64_t force_ns_ = -1;  // the last one timed [ns]
 };
 
 }  // namespace telenano::slave

@@ -110,12 +110,20 @@ class TipInteraction {
   void step(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const TipCoupling& coupling,
             TipInteractionState& s) const noexcept;
 
+  // The same with an object's force f_object_S [N] on the tip besides the
+  // surface's (the last substep's, Gauss-Seidel: docs/slave.md, "Objects"):
+  // the surface equilibrium under it; f_T_S, p_BT_S and p_ST include it.
+  // Real-time safe; non-finite inputs: state kept, counted.
+  void step_with_object(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const Vec3& f_object_S,
+                        TipInteractionState& s) const noexcept;
+
   // Forget the warm start (after a surface swap or a jump of the stage). Real-time safe.
   static void reset_search(TipInteractionState& s) noexcept { s.warm_start.search.have_point = false; }
 
  private:
+  template <bool kWithObject>
   void solve(const surface::HeightMap& map, const Vec3& b_S, const Vec3& v_S, const Eigen::Matrix3d& C,
-             const Vec3& p_BT_free_S, TipInteractionState& s) const noexcept;
+             const Vec3& p_BT_free_S, const Vec3& f_object_S, TipInteractionState& s) const noexcept;
 
   TipInteractionParameters p_;
   AdhesiveContact contact_;
