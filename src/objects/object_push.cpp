@@ -91,8 +91,8 @@ void ObjectWorld::push_sphere(ObjectState& o, const Vec3& f, const Vec3& tip_cen
   const Vec3 before = o.end0_S;
   shift(o, lat / F * d);
   last_.moved = (o.end0_S - before).head<2>().norm();
-  note_motion(o, lowest_sphere_mode(t), last_.moved > 0.0);
-  if (!(last_.moved > 0.0)) o.mode = last_.mode = PushMode::kStuck;  // against the scan's edge
+  const bool moved = last_.moved > 0.0;  // not against the scan's edge
+  note_motion(o, moved ? lowest_sphere_mode(t) : PushMode::kStuck, moved);
 }
 
 void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_centre, double stiffness) noexcept {
