@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -242,6 +244,79 @@ TEST(ObjectWorld, SnapshotCopiesTheObjects) {
   EXPECT_EQ(out[1].kind, ObjectKind::kRod);
   EXPECT_EQ(out[1].end1_S, w.object(1).end1_S);
   EXPECT_DOUBLE_EQ(out[0].radius, 25e-9);
+}
+
+// contact_near finds, through the grid, the object a brute-force scan of
+// every object finds nearest the tip (random scenes, fixed seed).
+TEST(ObjectWorld, ContactNearMatchesABruteForceScan) {
+  const surface::HeightMap map = flat_map();
+  std::mt19937_64 rng(99);
+  std::uniform_real_distribution<double> u(0.05e-6, 1.95e-6), ur(5e-9, 20e-9), ua(0.0, std::numbers::pi);
+  Scene s;
+  for (int i = 0; i < 600; ++i) s.spheres.push_back(gold(u(rng), u(rng), ur(rng)));
+  for (int i = 0; i < 60; ++i) {
+    const double x = u(rng), y = u(rng), a = ua(rng), h = 40e-9;
+    s.rods.push_back(tube(std::clamp(x - h * std::cos(a), 0.0, 2e-6), std::clamp(y - h * std::sin(a), 0.0, 2e-6),
+                          std::clamp(x + h * std::cos(a), 0.0, 2e-6), std::clamp(y + h * std::sin(a), 0.0, 2e-6),
+                          3e-9));
+  }
+  // Overlaps do not matter here: lower every object without rest_on's check.
+  for (Sphere& o : s.spheres) o.centre_S.z() = o.radius;
+  for (Rod& o : s.rods) o.end0_S.z() = o.end1_S.z() = o.radius;
+  const ObjectWorld w(s, map, ObjectWorldParameters{});
+  int found = 0;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 tip(u(rng), u(rng), 30e-9 + ur(rng));
+    const ObjectContact c = w.contact_near(tip);
+    std::uint32_t best = kNoObject;
+    double best_gap = w.parameters().search_range;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      const ObjectState& o = w.object(i);
+      const Vec3 ax = o.end1_S - o.end0_S;
+      const double t = ax.squaredNorm() > 0.0 ? std::clamp((tip - o.end0_S).dot(ax) / ax.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double gap = (tip - (o.end0_S + t * ax)).norm() - 30e-9 - o.radius;
+      if (gap <= best_gap) {
+        best_gap = gap;
+        best = static_cast<std::uint32_t>(i);
+      }
+    }
+    ASSERT_EQ(c.object, best) << q;
+    if (best != kNoObject) {
+      EXPECT_NEAR(c.gap, best_gap, 1e-15);
+      ++found;
+    }
+  }
+  EXPECT_GT(found, 200);  // the queries hit objects often enough to mean something
+}
+
+// A rod pushed at mid-length below its sliding threshold f L stays; past it,
+// it translates along the push (bending mode, A.3) and pushes a sphere in
+// its way out of it.
+TEST(ObjectWorld, RodPushedAtMidLengthTranslatesAndPushesASphere) {
+  const surface::HeightMap map = flat_map();
+  Scene s;
+  s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.50e-6, 0.5e-6, 5e-9));
+  // A 10 nm sphere touching the rod on the far (+y) side: lateral distance
+  // 2 sqrt(r1 r2) between the resting axes.
+  s.spheres.push_back(gold(0.45e-6, 0.5e-6 + 2.0 * std::sqrt(5e-9 * 10e-9), 10e-9));
+  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  const ObjectState& rod = w.object(1);
+  ASSERT_EQ(rod.kind, ObjectKind::kRod);
+  const double f = rod.friction * (rod.weight + rod.adhesion), L = rod.length();
+  const Vec3 tip(0.45e-6, 0.5e-6 - 35e-9, 5e-9);
+  EXPECT_EQ(w.push(1, Vec3(0.0, 0.99 * f * L, 0.0), tip, 1e-6, 1e3).mode, PushMode::kStuck);
+  const double y0 = rod.end0_S.y(), sy0 = w.object(0).end0_S.y();
+  const PushReport r = w.push(1, Vec3(0.0, 1.01 * f * L, 0.0), tip, 1e-6, 1e3);
+  ASSERT_EQ(r.mode, PushMode::kBending);
+  const double d = (0.01 * f * L) / 1e3;
+  EXPECT_NEAR(w.object(1).end0_S.y() - y0, d, 1e-6 * d);
+  EXPECT_NEAR(w.object(1).end1_S.y() - y0, d, 1e-6 * d);
+  EXPECT_GT(w.object(0).end0_S.y() - sy0, 0.9 * d);
+  const ObjectState& a = w.object(0);
+  const ObjectState& b = w.object(1);
+  const Vec3 ax = b.end1_S - b.end0_S;
+  const double t = std::clamp((a.end0_S - b.end0_S).dot(ax) / ax.squaredNorm(), 0.0, 1.0);
+  EXPECT_GE((a.end0_S - (b.end0_S + t * ax)).norm() - a.radius - b.radius, -1e-6 * a.radius);
 }
 
 }  // namespace
