@@ -319,5 +319,26 @@ TEST(ObjectWorld, RodPushedAtMidLengthTranslatesAndPushesASphere) {
   EXPECT_GE((a.end0_S - (b.end0_S + t * ax)).norm() - a.radius - b.radius, -1e-6 * a.radius);
 }
 
+// With a critical rolling distance of a whole radius, rolling costs more than
+// sliding: the sphere slides at mu_s N_s (gold: 0.35).
+TEST(ObjectWorld, SphereSlidesWhenRollingCostsMore) {
+  const surface::HeightMap map = flat_map();
+  Scene s;
+  s.spheres.push_back(gold(1e-6, 1e-6));
+  ObjectWorldParameters p;
+  p.rolling_distance_per_radius = 1.0;
+  ObjectWorld w(rested(s, map), map, p);
+  const ObjectState& o = w.object(0);
+  const double Ns = o.weight + o.adhesion;
+  const Vec3 tip = tip_beside(o, o.end0_S, Vec3(0.0, 1.0, 0.0));
+  EXPECT_EQ(w.push(0, Vec3(0.0, -0.99 * 0.35 * Ns, 0.0), tip, 1e-6, 50.0).mode, PushMode::kStuck);
+  const PushReport r = w.push(0, Vec3(0.0, -1.01 * 0.35 * Ns, 0.0), tip, 1e-6, 50.0);
+  EXPECT_EQ(r.mode, PushMode::kSliding);
+  EXPECT_NEAR(r.threshold, 0.35 * Ns, 1e-9 * Ns);
+  EXPECT_LT(w.object(0).end0_S.y(), 1e-6);  // along the push, -y
+  EXPECT_EQ(w.counters().moves, 1u);
+  EXPECT_EQ(w.counters().pushes, 2u);
+}
+
 }  // namespace
 }  // namespace telenano::objects
