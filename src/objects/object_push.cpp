@@ -57,7 +57,7 @@ void ObjectWorld::note_motion(ObjectState& o, PushMode mode, bool moved) noexcep
       ++counters_.slip_events;
     }
   }
-  if (moved || o.mode != mode) ++version_;
+  if (moved || o.mode != mode) touch(static_cast<std::uint32_t>(&o - objects_.data()));
   o.mode = mode;
   o.moved_last = moved;
   last_.mode = mode;
@@ -119,7 +119,7 @@ void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_cent
   last_.strain = strain;
   if (strain > o.peak_strain) {
     o.peak_strain = strain;
-    ++version_;
+    touch(id);
   }
   if (o.breaking_strain > 0.0 && strain > o.breaking_strain && break_rod(id, q)) {
     last_.broke = true;
@@ -188,7 +188,8 @@ bool ObjectWorld::break_rod(std::uint32_t id, const Vec3& at_S) noexcept {
   reindex(id);
   reindex(static_cast<std::uint32_t>(objects_.size() - 1));
   ++counters_.breaks;
-  ++version_;
+  touch(id);
+  touch(static_cast<std::uint32_t>(objects_.size() - 1));
   return true;
 }
 
@@ -228,7 +229,7 @@ void ObjectWorld::separate_from(std::uint32_t id, const Vec3& push_dir) noexcept
       if (!moved) continue;
       reindex(b);
       ++counters_.neighbour_moves;
-      ++version_;
+      touch(b);
       if (queue_.size() < queue_.capacity()) {
         queue_.push_back(b);
       } else {

@@ -106,6 +106,8 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
   for (std::size_t i = 0; i < objects_.size(); ++i) reindex(static_cast<std::uint32_t>(i));
   queue_.reserve(kChainCapacity);
   near_.reserve(objects_.capacity());
+  changed_.reserve(objects_.capacity());
+  is_changed_.assign(objects_.capacity(), 0);
 }
 
 void ObjectWorld::reindex(std::uint32_t id) noexcept {
@@ -160,6 +162,19 @@ void ObjectWorld::shift(ObjectState& o, const Vec3& shift_S) noexcept {
   o.end0_S += s;
   o.end1_S += s;
   rest(o, old0, old1);
+}
+
+void ObjectWorld::touch(std::uint32_t id) noexcept {
+  ++version_;
+  if (id < is_changed_.size() && is_changed_[id] == 0) {
+    is_changed_[id] = 1;
+    changed_.push_back(id);  // within the capacity reserved at setup: no allocation
+  }
+}
+
+void ObjectWorld::clear_changes() noexcept {
+  for (const std::uint32_t id : changed_) is_changed_[id] = 0;
+  changed_.clear();
 }
 
 std::size_t ObjectWorld::snapshot(std::span<ObjectSnapshotEntry> out) const noexcept {

@@ -37,6 +37,7 @@ void validate(const SessionParams& p) {
     throw InvalidParameter("duration", p.duration, "must be finite and >= 0 s");
   if (p.command_capacity == 0) throw InvalidParameter("command_capacity", 0.0, "must be >= 1");
   if (p.deformation_capacity == 0) throw InvalidParameter("deformation_capacity", 0.0, "must be >= 1");
+  if (p.object_capacity == 0) throw InvalidParameter("object_capacity", 0.0, "must be >= 1");
 }
 
 namespace {
@@ -52,10 +53,13 @@ Session::Session(const SessionParts& parts, const SessionParams& params)
     : device_(parts.device),
       controller_(parts.controller),
       slave_(parts.slave),
+      objects_(parts.objects),
       params_(checked(params)),
       period_(1.0 / params.rate_hz),
       commands_(params.command_capacity),
-      deformations_(params.deformation_capacity) {
+      deformations_(params.deformation_capacity),
+      object_feed_(params.object_capacity) {
+  if (objects_ != nullptr) objects_->clear_changes();  // the viewer starts from the scene as it is
   if (parts.deformer != nullptr) marks_ = std::make_unique<DeferredMarks>(*parts.deformer);
   if (!device_.is_open()) throw InvalidParameter("device", "closed", "must be open before the session is made");
 }
@@ -117,6 +121,7 @@ void Session::tick() noexcept {
   } else if (wanted != recorder_in_use_) {
     recorder_in_use_ = wanted;
     if (wanted != nullptr) (void)wanted->push_event(make_event(t, tick_, EventCode::kSessionStart, params_.rate_hz));
+    objects_to_record_ = 0;  // the new recording starts with every object
   }
   apply_commands();
 
@@ -143,6 +148,7 @@ void Session::tick() noexcept {
   const Clock::time_point t4 = Clock::now();
 
   publish(t, device_state_, device_status, out_, status);
+  publish_objects(t);
   const Clock::time_point t5 = Clock::now();
 
   stats_[LoopComponent::kDeviceRead].record(ns_between(t0, t1));
@@ -159,6 +165,25 @@ void Session::tick() noexcept {
   last_device_status_ = device_status;
   ++tick_;
   tick_count_.store(tick_, std::memory_order_release);
+}
+
+void Session::publish_objects(double t) noexcept {
+  if (objects_ == nullptr) return;
+  // A recording that just started gets every object once, some a tick, so
+  // that a large scene never fills the recorder's ring in one tick.
+  constexpr std::size_t kWholeObjectsPerTick = 256;
+  if (recorder_in_use_ != nullptr) {
+    for (std::size_t k = 0; k < kWholeObjectsPerTick && objects_to_record_ < objects_->size(); ++k) {
+      const auto id = static_cast<std::uint32_t>(objects_to_record_++);
+      (void)recorder_in_use_->push_object(make_object_record(t, tick_, id, objects_->object(id)));
+    }
+  }
+  for (const std::uint32_t id : objects_->changes()) {
+    const ObjectRecord r = make_object_record(t, tick_, id, objects_->object(id));
+    if (recorder_in_use_ != nullptr) (void)recorder_in_use_->push_object(r);
+    if (!object_feed_.push(r)) dropped_objects_.fetch_add(1, std::memory_order_relaxed);
+  }
+  objects_->clear_changes();
 }
 
 void Session::publish(double t, const master::DeviceState& device, master::DeviceStatus device_status,

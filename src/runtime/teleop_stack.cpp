@@ -97,6 +97,14 @@ objects::Scene load_stack_objects(const StackConfig& config, const surface::Heig
   return scene;
 }
 
+std::unique_ptr<objects::ObjectWorld> make_stack_objects(const StackConfig& config, const objects::Scene& scene,
+                                                         const surface::HeightMap& scan) {
+  if (scene.empty()) return nullptr;
+  objects::ObjectWorldParameters p = config.object_world;
+  p.tip_radius = config.afm.interaction.contact.radius;
+  return std::make_unique<objects::ObjectWorld>(scene, scan, p);
+}
+
 Vec3 stack_start(const StackConfig& config, const surface::HeightMap& scan) {
   if (config.start != StartPoint::kGiven) return start_point(scan, config.start);
   if (!config.start_xyz.allFinite()) throw InvalidParameter("start_xyz", "non-finite", "must be a finite point in S");
@@ -167,7 +175,10 @@ TeleopStack::TeleopStack(const StackConfig& config) : config_(config) {
   } else {
     afm_ = std::make_unique<slave::SimulatedAfm>(ap, scan_);
   }
-  session_ = std::make_unique<Session>(SessionParts{*device_, *controller_, *afm_, deformer_.get()}, config.session);
+  world_ = make_stack_objects(config, objects_, scan_);
+  if (world_) afm_->attach_objects(world_.get());
+  session_ = std::make_unique<Session>(SessionParts{*device_, *controller_, *afm_, deformer_.get(), world_.get()},
+                                       config.session);
 }
 
 TeleopStack::~TeleopStack() {

@@ -145,6 +145,11 @@ class ObjectWorld {
   double max_reach() const noexcept { return max_reach_; }
   // Increments whenever an object moves, changes mode or breaks.
   std::uint64_t version() const noexcept { return version_; }
+  // Real-time: the objects that moved, changed mode, bent further or broke
+  // (both pieces) since the last clear_changes(), each once, in the order of
+  // their first change; what the session records and publishes.
+  std::span<const std::uint32_t> changes() const noexcept { return changed_; }
+  void clear_changes() noexcept;
   const ObjectWorldCounters& counters() const noexcept { return counters_; }
   const PushReport& last_push() const noexcept { return last_; }
 
@@ -176,14 +181,18 @@ class ObjectWorld {
   void reindex(std::uint32_t id) noexcept;
   void separate_from(std::uint32_t id, const Vec3& push_dir) noexcept;
   void note_motion(ObjectState& o, PushMode mode, bool moved) noexcept;
+  // Counts a change of object `id` (version and change list).
+  void touch(std::uint32_t id) noexcept;
 
   ObjectWorldParameters p_;
   const surface::HeightMap* map_;
   SceneArea area_{0.0, 0.0, 0.0, 0.0};
   std::vector<ObjectState> objects_;  // capacity fixed at setup
   SpatialGrid grid_;
-  std::vector<std::uint32_t> queue_;  // overlap resolution work list, capacity fixed
-  std::vector<std::uint32_t> near_;   // one object's neighbours, capacity fixed
+  std::vector<std::uint32_t> queue_;      // overlap resolution work list, capacity fixed
+  std::vector<std::uint32_t> near_;       // one object's neighbours, capacity fixed
+  std::vector<std::uint32_t> changed_;    // changes(), capacity: every object
+  std::vector<std::uint8_t> is_changed_;  // per object: in changed_ [0/1]
   double max_reach_ = 0.0;
   std::uint64_t version_ = 0;
   ObjectWorldCounters counters_;

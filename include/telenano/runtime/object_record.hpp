@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <type_traits>
 
+#include "telenano/objects/object_world.hpp"
 #include "telenano/runtime/loop_sample.hpp"
 
 namespace telenano::runtime {
@@ -28,5 +29,23 @@ struct ObjectRecord {
 };
 static_assert(std::is_trivially_copyable_v<ObjectRecord>);
 static_assert(sizeof(ObjectRecord) == 96, "the session file format fixes the record size");
+
+// Real-time: object `id`'s state at loop time t [s] of `tick`.
+inline ObjectRecord make_object_record(double t, std::uint64_t tick, std::uint32_t id,
+                                       const objects::ObjectState& o) noexcept {
+  ObjectRecord r;
+  r.t = t;
+  r.tick = tick;
+  r.id = id;
+  r.kind = static_cast<std::uint8_t>(o.kind);
+  r.mode = static_cast<std::uint8_t>(o.mode);
+  r.present = 1;
+  r.end0_S = to_triple(o.end0_S);
+  r.end1_S = to_triple(o.end1_S);
+  r.radius = o.radius;
+  r.peak_strain = o.peak_strain;
+  r.material = o.material;
+  return r;
+}
 
 }  // namespace telenano::runtime

@@ -37,8 +37,10 @@
 #include "telenano/core/triple_buffer.hpp"
 #include "telenano/deformation/surface_deformer.hpp"
 #include "telenano/master/haptic_device.hpp"
+#include "telenano/objects/object_world.hpp"
 #include "telenano/runtime/deferred_marks.hpp"
 #include "telenano/runtime/loop_stats.hpp"
+#include "telenano/runtime/object_record.hpp"
 #include "telenano/runtime/realtime_loop.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/slave/slave.hpp"
@@ -62,6 +64,7 @@ struct SessionParams {
   bool stop_when_device_finishes = false;       // a scripted or replayed device at its end stops the loop
   std::size_t command_capacity = 256;           // commands queued between ticks
   std::size_t deformation_capacity = 1u << 14;  // deformation events kept for the viewer (1.6 s at 10 kHz)
+  std::size_t object_capacity = 1u << 14;  // object states kept for the viewer (16 s of one pushed object at 1 kHz)
 };
 
 // Throws InvalidParameter naming the first bad field ("rate_hz", "priority",
@@ -115,12 +118,16 @@ struct SessionParts {
   // elastic recovery the contact model already holds the deformation and the
   // viewer replays the events on its own copy; pass nullptr.
   deformation::SurfaceDeformer* deformer = nullptr;
+  // Optional: the objects the slave pushes (the slave holds the same world).
+  // After each step the objects that changed go to the recorder and to the
+  // viewer's feed (pop_object), and a recorder that starts gets every object once.
+  objects::ObjectWorld* objects = nullptr;
 };
 
 class Session {
  public:
   // Validates params (InvalidParameter naming "rate_hz", "priority",
-  // "spin_margin", "duration", "command_capacity", "deformation_capacity") and
+  // "spin_margin", "duration", "command_capacity", "deformation_capacity", "object_capacity") and
   // that the device is open (InvalidParameter "device"), and that a deformer,
   // when given, is plastic (InvalidParameter "deformer"). Allocates the rings.
   Session(const SessionParts& parts, const SessionParams& params);
@@ -159,6 +166,11 @@ class Session {
   const SessionSnapshot& latest() noexcept { return snapshot_.read(); }
   // Viewer thread: the next deformation event (false when none is waiting).
   bool pop_deformation(DeformationEvent& out) noexcept { return deformations_.pop(out); }
+  // Viewer thread: the next object state that changed (false when none is waiting).
+  bool pop_object(ObjectRecord& out) noexcept { return object_feed_.pop(out); }
+  // Object states lost because the viewer did not read them in time.
+  std::uint64_t dropped_object_states() const noexcept { return dropped_objects_.load(std::memory_order_relaxed); }
+  const objects::ObjectWorld* objects() const noexcept { return objects_; }
 
   const LoopStats& stats() const noexcept { return stats_; }
   LoopStats& stats() noexcept { return stats_; }
@@ -175,10 +187,12 @@ class Session {
   void apply_commands() noexcept;
   void publish(double t, const master::DeviceState& device, master::DeviceStatus device_status,
                const control::ControlOutput& out, control::ControlStatus status) noexcept;
+  void publish_objects(double t) noexcept;
 
   master::HapticDevice& device_;
   control::BilateralController& controller_;
   slave::Slave& slave_;
+  objects::ObjectWorld* objects_ = nullptr;
   std::unique_ptr<DeferredMarks> marks_;  // when SessionParts::deformer is given
   SessionParams params_;
   double period_ = 0.0;  // [s]
@@ -193,14 +207,17 @@ class Session {
   bool was_indenting_ = false;
   bool paused_ = false;
   Recorder* recorder_in_use_ = nullptr;
+  std::size_t objects_to_record_ = 0;  // the next object a new recorder gets whole (size(): done)
 
   SpscRing<SessionCommand> commands_;
   SpscRing<DeformationEvent> deformations_;
+  SpscRing<ObjectRecord> object_feed_;
   TripleBuffer<SessionSnapshot> snapshot_;
   std::atomic<Recorder*> recorder_{nullptr};
   std::atomic<bool> detach_requested_{false};
   std::atomic<std::uint64_t> tick_count_{0};
   std::atomic<std::uint64_t> dropped_deformations_{0};
+  std::atomic<std::uint64_t> dropped_objects_{0};
   LoopStats stats_;
   RealtimeLoop loop_;  // the haptic thread; last, so that it stops before the rest goes
 };

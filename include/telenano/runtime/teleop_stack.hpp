@@ -24,6 +24,7 @@
 #include "telenano/master/scripted_device.hpp"
 #include "telenano/master/simulated_hand.hpp"
 #include "telenano/master/virtual_device.hpp"
+#include "telenano/objects/object_world.hpp"
 #include "telenano/objects/scene.hpp"
 #include "telenano/runtime/session.hpp"
 #include "telenano/slave/simulated_afm.hpp"
@@ -58,6 +59,9 @@ struct StackConfig {
   int channel = -1;                        // channel id; -1: the first channel in metres
   std::string objects_file;                // scene file of objects on the scan ("": `objects` below)
   objects::Scene objects;                  // objects on the scan when objects_file is "" (x, y; z from resting)
+  // How the objects are pushed (objects/object_world.hpp); the tip radius is
+  // always the instrument's (afm.interaction.contact.radius).
+  objects::ObjectWorldParameters object_world;
   StartPoint start = StartPoint::kHighest;
   double start_clearance = 20e-9;  // tip above the surface at the start [m], > 0
   Vec3 start_xyz = Vec3::Zero();   // kGiven: the undeflected tip's start in S [m]
@@ -107,6 +111,10 @@ surface::HeightMap load_stack_scan(const StackConfig& config, std::string* forma
 // "objects"). Throws FileError, FormatError or InvalidParameter naming the
 // object ("sphere 2 of 3") and the key.
 objects::Scene load_stack_objects(const StackConfig& config, const surface::HeightMap& scan);
+// The objects' world for `scene` on `scan` with the configuration's push
+// parameters and the instrument's tip radius; nullptr for an empty scene.
+std::unique_ptr<objects::ObjectWorld> make_stack_objects(const StackConfig& config, const objects::Scene& scene,
+                                                         const surface::HeightMap& scan);
 // The surface point the tip starts over in S [m] (kGiven: start_xyz).
 Vec3 stack_start(const StackConfig& config, const surface::HeightMap& scan);
 // The haptic device the configuration names (not opened yet).
@@ -131,6 +139,10 @@ class TeleopStack {
   const surface::HeightMap& scan() const noexcept { return scan_; }
   // The objects resting on the scan (load_stack_objects), as they were at the start.
   const objects::Scene& objects() const noexcept { return objects_; }
+  // The objects the slave pushes, as they are now (nullptr without objects).
+  // The haptic thread changes them: read them only while the session is not
+  // running, or through Session::pop_object.
+  const objects::ObjectWorld* object_world() const noexcept { return world_.get(); }
   const std::string& surface_format() const noexcept { return format_; }
   master::HapticDevice& device() noexcept { return *device_; }
   // The virtual device when config.device is "virtual", else nullptr.
@@ -153,6 +165,7 @@ class TeleopStack {
   std::unique_ptr<control::BilateralController> controller_;
   std::unique_ptr<deformation::SurfaceDeformer> deformer_;
   std::unique_ptr<slave::SimulatedAfm> afm_;
+  std::unique_ptr<objects::ObjectWorld> world_;
   std::unique_ptr<Session> session_;
 };
 
