@@ -42,6 +42,16 @@ void run_session(const SessionRunOptions& o) {
   nlohmann::json doc = session_json(s);
   doc["components_us"] = components_us(st);
   doc["objects"] = stack.objects().size();
+  if (const objects::ObjectWorld* w = stack.object_world()) {
+    // The thread has stopped: the world may be read.
+    const objects::ObjectWorldCounters& k = w->counters();
+    doc["object_pushes"] = {{"pushes", k.pushes},
+                            {"moves", k.moves},
+                            {"slip_events", k.slip_events},
+                            {"breaks", k.breaks},
+                            {"neighbour_moves", k.neighbour_moves},
+                            {"pieces", w->size()}};
+  }
   const auto recording = add_recording_json(doc, o.record, recorder.get());
   if (recording) doc["events"] = recording->events;
   if (o.json) {
@@ -54,6 +64,9 @@ void run_session(const SessionRunOptions& o) {
   std::cout << fmt::format("period error p99 {:.1f} us, tick p99 {:.1f} us\n",
                            doc["period_error_us"]["p99"].get<double>(), doc["tick_us"]["p99"].get<double>());
   if (recording) std::cout << recording_line(o.record, *recording);
+  if (const objects::ObjectWorld* w = stack.object_world())
+    std::cout << fmt::format("{} objects: {} pushes moved them {} times, {} rods broke\n", w->size(),
+                             w->counters().pushes, w->counters().moves, w->counters().breaks);
 }
 
 const RegisterCommand kRun("run", [](CLI::App& parent) {

@@ -99,6 +99,7 @@ void run_slave(const SlaveOptions& o) {
       {"rate_hz", cfg.rate_hz},
       {"substeps", cfg.substeps},
       {"objects", station.objects().size()},
+      {"object_states", s.object_states},
       {"realtime", station.realtime_granted()},
       {"missed", s.missed},
       {"tick_us", percentiles_us(ls[runtime::LoopComponent::kTick])},

@@ -12,6 +12,7 @@
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
 #include "telenano/net/object_table.hpp"
+#include "telenano/physics/materials.hpp"
 
 namespace telenano::net {
 
@@ -68,6 +69,12 @@ SlaveStation::SlaveStation(Domain& domain, const SlaveStationParams& params)
   const Vec3 start = runtime::stack_start(params_.stack, scan_);
   const slave::SimulatedAfmParameters ap = runtime::stack_afm_parameters(params_.stack, start);
   afm_ = std::make_unique<slave::SimulatedAfm>(ap, scan_);
+  world_ = runtime::make_stack_objects(params_.stack, objects_, scan_);
+  if (world_) {
+    afm_->attach_objects(world_.get());
+    world_->clear_changes();
+    object_versions_.assign(world_->capacity(), 1);
+  }
   // Before any master: the instrument's own hold (fine stage at rest at 0).
   held_.p_ST_ref = ap.stage.coarse.position;
   held_.hold = true;
@@ -224,6 +231,14 @@ void SlaveStation::tick() noexcept {
   afm_->command(hold ? held_ : command_);
   const slave::SlaveStatus& st = afm_->step(period_);
   const slave::SlaveReading& r = afm_->reading();
+  if (world_) {
+    // The objects that changed, to the network thread (it publishes them).
+    const double t = static_cast<double>(tick_) * period_;
+    for (const std::uint32_t id : world_->changes())
+      if (!object_changes_.push(runtime::make_object_record(t, tick_, id, world_->object(id))))
+        dropped_object_states_.fetch_add(1, std::memory_order_relaxed);
+    world_->clear_changes();
+  }
   if (hold && have_command_) store_max(max_hold_drift_, (r.p_ST - hold_start_p_).norm());
   store_min(fz_min_, r.f_T_S.z());
   store_max(fz_max_, r.f_T_S.z());
@@ -321,6 +336,7 @@ void SlaveStation::run_network() noexcept {
         (void)write_state(idle, nullptr, 0);
       }
     }
+    publish_objects();
     RequestMessage r;
     while (request_reader_->take(r)) {
       if (r.code == RequestCode::kStop) {
@@ -335,6 +351,26 @@ void SlaveStation::run_network() noexcept {
       }
     }
     (void)monitor_.check(now);
+  }
+}
+
+void SlaveStation::publish_objects() noexcept {
+  runtime::ObjectRecord rec;
+  while (object_changes_.pop(rec)) {
+    ObjectStateMessage m;
+    m.header = make_header(kSampleFrame);
+    m.session = session_;
+    m.id = rec.id;
+    m.kind = rec.kind == 0 ? ObjectKind::kSphere : ObjectKind::kRod;
+    m.mode = rec.mode;
+    m.present = rec.present != 0;
+    m.end0_S = runtime::to_vec3(rec.end0_S);
+    m.end1_S = runtime::to_vec3(rec.end1_S);
+    m.radius = rec.radius;
+    m.material = physics::materials()[rec.material].name;  // a table index the world checked
+    m.version = rec.id < object_versions_.size() ? ++object_versions_[rec.id] : 0;
+    (void)objects_writer_->write(m);
+    object_states_.fetch_add(1, std::memory_order_relaxed);
   }
 }
 
@@ -356,6 +392,8 @@ SlaveStationStats SlaveStation::stats() const noexcept {
   s.rate_limits = rate_limits_.load(std::memory_order_relaxed);
   s.fault = fault_.load(std::memory_order_relaxed) == 0 ? slave::SlaveFault::kNone : slave::SlaveFault::kProbeBroken;
   s.stop_requested = stop_requested_by_master_.load(std::memory_order_acquire);
+  s.object_states = object_states_.load(std::memory_order_relaxed);
+  s.dropped_object_states = dropped_object_states_.load(std::memory_order_relaxed);
   return s;
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <limits>
 #include <thread>
 
@@ -16,6 +17,7 @@
 #include "telenano/net/remote_slave.hpp"
 #include "telenano/net/watcher.hpp"
 #include "telenano/physics/cantilever.hpp"
+#include "telenano/surface/write_gsf.hpp"
 
 namespace telenano::net {
 namespace {
@@ -272,6 +274,45 @@ TEST(SlaveStation, ItsLoopAllocatesNothingWhileDriven) {
   EXPECT_GE(s.ticks, 200u);
   EXPECT_GE(s.commands.accepted, 200u);
   EXPECT_EQ(rig.station.loop_allocations(), 0u);
+}
+
+TEST(SlaveStation, APushedSphereIsPublishedAsItMovesAndTheLoopStillAllocatesNothing) {
+  ASSERT_TRUE(alloc_hook_installed());
+  // A flat 2 x 2 um substrate, a gold sphere at (1, 1) um, the tip's side 1 nm from it.
+  const auto flat = telenano::test::temp_path("station-push-flat.gsf");
+  surface::write_gsf_file(flat, surface::make_height_map(128, 128, 2e-6, 2e-6));
+  SlaveStationParams p = test::touch_station();
+  p.stack.surface = flat.string();
+  p.stack.objects.spheres.push_back({Vec3(1e-6, 1e-6, 0.0), 25e-9, "gold"});
+  p.stack.afm.interaction.friction_coefficient = 0.0;
+  const double dz = 30e-9 + 2e-9 - 25e-9, dx = std::sqrt(56e-9 * 56e-9 - dz * dz);
+  p.stack.start = runtime::StartPoint::kGiven;
+  p.stack.start_xyz = Vec3(1e-6 - dx, 1e-6, 2e-9);
+  Rig rig("push", p);
+  ASSERT_NE(rig.station.object_world(), nullptr);
+  Watcher watcher(rig.test_domain);
+  rig.station.start();
+  const Vec3 o = rig.origin();
+  auto sphere_x = [&] {
+    const WatchStats w = watcher.stats();
+    return w.objects.size() == 1 ? w.objects.states().begin()->second.end0_S.x() : 0.0;
+  };
+  ASSERT_TRUE(test::eventually([&] { return sphere_x() > 0.0; }));
+  const double x0 = sphere_x();
+  // A master moving the tip 0.1 nm a millisecond along +x, 30 nm in all,
+  // until the viewer has seen the sphere go 20 nm (a loaded machine takes longer).
+  for (int i = 0; i < 60000 && sphere_x() - x0 < 20e-9; ++i) {
+    ASSERT_TRUE(rig.commands.write(rig.command(o + Vec3(1e-10 * std::min(i, 300), 0.0, 0.0))));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  rig.station.stop();
+  EXPECT_GT(sphere_x() - x0, 20e-9);
+  const SlaveStationStats s = rig.station.stats();
+  EXPECT_GT(s.object_states, 0u);
+  EXPECT_EQ(s.dropped_object_states, 0u);
+  EXPECT_GT(watcher.stats().objects.states().begin()->second.version, 1u);
+  EXPECT_EQ(rig.station.loop_allocations(), 0u);
+  std::filesystem::remove(flat);
 }
 
 TEST(SlaveStation, ItsOwnForceLimitHoldsWhateverTheMasterSendsAndARequestClearsIt) {

@@ -41,6 +41,7 @@
 #include "telenano/net/link_monitor.hpp"
 #include "telenano/net/messages.hpp"
 #include "telenano/runtime/loop_stats.hpp"
+#include "telenano/runtime/object_record.hpp"
 #include "telenano/runtime/realtime_loop.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/slave/simulated_afm.hpp"
@@ -77,7 +78,9 @@ struct SlaveStationStats {
   std::uint64_t stage_clamps = 0;            // setpoints the instrument clamped to its travel
   std::uint64_t rate_limits = 0;             // substeps in which the instrument rate-limited the setpoint
   slave::SlaveFault fault = slave::SlaveFault::kNone;
-  bool stop_requested = false;  // a master asked the station to stop
+  bool stop_requested = false;              // a master asked the station to stop
+  std::uint64_t object_states = 0;          // object changes published on rt/<ns>/slave/objects
+  std::uint64_t dropped_object_states = 0;  // object changes the network thread did not take in time
 };
 
 class SlaveStation {
@@ -117,6 +120,9 @@ class SlaveStation {
   const surface::HeightMap& scan() const noexcept { return scan_; }
   // The objects resting on the scan (runtime::load_stack_objects), as they were at the start.
   const objects::Scene& objects() const noexcept { return objects_; }
+  // The objects the instrument pushes (nullptr without objects); the loop
+  // changes them: read them while it is not running.
+  const objects::ObjectWorld* object_world() const noexcept { return world_.get(); }
 
  private:
   struct Applied {
@@ -125,6 +131,7 @@ class SlaveStation {
   };
   void on_command() noexcept;
   void run_network() noexcept;
+  void publish_objects() noexcept;  // network thread: the loop's object changes onto the objects topic
   void fill_state(StateMessage& s) noexcept;
   bool write_state(StateMessage& s, const CommandMessage* echo, std::int64_t received_ns) noexcept;
 
@@ -135,6 +142,7 @@ class SlaveStation {
   surface::HeightMap scan_;
   objects::Scene objects_;
   std::unique_ptr<slave::SimulatedAfm> afm_;
+  std::unique_ptr<objects::ObjectWorld> world_;
   double period_ = 0.0;  // [s]
   StationConfigMessage config_;
   CommandValidator validator_;
@@ -156,10 +164,14 @@ class SlaveStation {
   std::atomic<std::uint64_t> rejected_by_instrument_{0}, stage_clamps_{0}, rate_limits_{0};
   std::atomic<std::uint8_t> fault_{0};
 
-  TripleBuffer<Applied> commands_;          // listener -> loop
-  TripleBuffer<StateMessage> to_listener_;  // loop -> listener (answers)
-  TripleBuffer<StateMessage> to_network_;   // loop -> network thread (idle state, mirrors)
-  SpscRing<RequestCode> requests_{16};      // network thread -> loop
+  TripleBuffer<Applied> commands_;                            // listener -> loop
+  TripleBuffer<StateMessage> to_listener_;                    // loop -> listener (answers)
+  TripleBuffer<StateMessage> to_network_;                     // loop -> network thread (idle state, mirrors)
+  SpscRing<RequestCode> requests_{16};                        // network thread -> loop
+  SpscRing<runtime::ObjectRecord> object_changes_{1u << 14};  // loop -> network thread
+  std::vector<std::uint64_t> object_versions_;                // network thread: changes sent per object
+  std::atomic<std::uint64_t> object_states_{0};
+  std::atomic<std::uint64_t> dropped_object_states_{0};
   std::atomic<bool> stop_requested_by_master_{false};
 
   // Network side.
