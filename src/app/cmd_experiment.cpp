@@ -2,7 +2,8 @@
 // experiments (Sec. 5) end to end, with a progress bar on the terminal.
 // NAME: touch-z (Fig. 8) and touch-xy (Fig. 9) write trace.csv, summary.json,
 // force.png, session.tnrec; deform-sequence (Fig. 10) four frames and a contact
-// sheet; loop-times (Table 1) table.md and summary.json.
+// sheet; loop-times (Table 1) table.md and summary.json; push-particle
+// (docs/objects.md) trace.csv, summary.json, force.png, before.png, after.png, session.tnrec.
 #include <unistd.h>
 
 #include <cstdio>
@@ -17,6 +18,7 @@
 #include "telenano/experiment/config.hpp"
 #include "telenano/experiment/deform_sequence.hpp"
 #include "telenano/experiment/loop_times.hpp"
+#include "telenano/experiment/push_particle.hpp"
 #include "telenano/experiment/touch.hpp"
 #if defined(TELENANO_HAVE_VIEWER)
 #include "telenano/viewer/headless_context.hpp"
@@ -67,8 +69,10 @@ experiment::FrameTimer graphics_frame_timer(const experiment::ExperimentConfig& 
 }
 
 void run_experiment(const ExperimentOptions& o) {
-  const experiment::ExperimentConfig cfg =
-      o.config.empty() ? experiment::paper_config() : experiment::load_config(o.config);
+  // The pushing experiments start from their own defaults (configs/push-particle.toml).
+  const bool pushing = o.name == "push-particle" || o.name == "push-rod";
+  const experiment::ExperimentConfig base = pushing ? experiment::push_config() : experiment::paper_config();
+  const experiment::ExperimentConfig cfg = o.config.empty() ? base : experiment::load_config(o.config, base);
   const std::filesystem::path out = o.out;
   nlohmann::json doc;
   if (o.name == "touch-z") {
@@ -96,6 +100,20 @@ void run_experiment(const ExperimentOptions& o) {
       std::cout << fmt::format(
           "touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n", 1e9 * r.fx_min_N,
           1e9 * r.fx_max_N, 1e9 * r.fy_min_N, 1e9 * r.fy_max_N, r.contact_ticks);
+  } else if (o.name == "push-particle") {
+    const auto r = experiment::run_push_particle(cfg, out, progress_bar(o.name));
+    doc = {{"critical_force_N", r.critical_force_N},
+           {"predicted_critical_force_N", r.predicted_critical_force_N},
+           {"mode", r.mode},
+           {"push_distance_m", r.push_distance_m},
+           {"distance_m", r.distance_m},
+           {"lateral_deviation_m", r.lateral_deviation_m}};
+    if (!o.json)
+      std::cout << fmt::format(
+          "push-particle: break-away at {:.3f} nN (predicted {:.3f} nN, {}), {} over {:.1f} nm of a {:.1f} nm push, "
+          "{:.2f} nm off the line\n",
+          1e9 * r.critical_force_N, 1e9 * r.predicted_critical_force_N, r.predicted_mode, r.mode, 1e9 * r.distance_m,
+          1e9 * r.push_distance_m, 1e9 * r.lateral_deviation_m);
   } else if (o.name == "deform-sequence") {
     const auto r = experiment::run_deform_sequence(cfg, {}, out, true, progress_bar(o.name));
     nlohmann::json frames = nlohmann::json::array();
@@ -124,7 +142,8 @@ void run_experiment(const ExperimentOptions& o) {
     }
     doc = {{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}};
   } else {
-    throw InvalidParameter("NAME", o.name, "must be touch-z, touch-xy, deform-sequence or loop-times");
+    throw InvalidParameter("NAME", o.name,
+                           "must be touch-z, touch-xy, deform-sequence, loop-times, push-particle or push-rod");
   }
   doc["out"] = out.string();
   if (o.json) {
@@ -134,6 +153,10 @@ void run_experiment(const ExperimentOptions& o) {
       std::cout << fmt::format("wrote the four frames and {}/contact_sheet.png\n", out.string());
     } else if (o.name == "loop-times") {
       std::cout << fmt::format("wrote {0}/table.md, {0}/summary.json\n", out.string());
+    } else if (o.name == "push-particle") {
+      std::cout << fmt::format(
+          "wrote {0}/trace.csv, {0}/summary.json, {0}/force.png, {0}/before.png, {0}/after.png, {0}/session.tnrec\n",
+          out.string());
     } else {
       std::cout << fmt::format("wrote {0}/trace.csv, {0}/summary.json, {0}/force.png, {0}/session.tnrec\n",
                                out.string());
@@ -143,10 +166,13 @@ void run_experiment(const ExperimentOptions& o) {
 
 const RegisterCommand kExperiment("experiment", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand(
-      "experiment", "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times)");
+      "experiment",
+      "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times) and push nano-objects "
+      "(push-particle, push-rod)");
   auto o = std::make_shared<ExperimentOptions>();
   cmd->add_option("NAME", o->name,
-                  "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10) or loop-times (Table 1)")
+                  "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10), loop-times (Table 1), "
+                  "push-particle or push-rod")
       ->required();
   cmd->add_option("--config", o->config, "TOML configuration (default: the paper's values, configs/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder")->required();

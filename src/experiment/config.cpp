@@ -28,6 +28,15 @@ ExperimentConfig paper_config() {
   return c;
 }
 
+ExperimentConfig push_config() {
+  ExperimentConfig c = paper_config();
+  // A polished silicon wafer: 2 x 2 um, 0.15 nm rms roughness over a 20 nm
+  // correlation length (typical of prime wafers, e.g. Bhushan, Principles
+  // and Applications of Tribology, 2nd ed., 2013, ch. 2), 8 nm pixels.
+  c.stack.surface = "synthetic:rough,xres=256,yres=256,xreal=2e-6,yreal=2e-6,rms=0.15e-9";
+  return c;
+}
+
 namespace {
 
 // Reads typed values out of a parsed TOML table and remembers which keys it
@@ -133,13 +142,17 @@ control::Architecture architecture_of(const std::string& s, const std::string& n
 }  // namespace
 
 ExperimentConfig parse_config(const std::string& text, const std::string& name) {
+  return parse_config(text, name, paper_config());
+}
+
+ExperimentConfig parse_config(const std::string& text, const std::string& name, const ExperimentConfig& base) {
   toml::table root;
   try {
     root = toml::parse(text, name);
   } catch (const toml::parse_error& e) {
     throw FormatError(name, "toml", fmt::format("line {}: {}", e.source().begin.line, e.description()));
   }
-  ExperimentConfig c = paper_config();
+  ExperimentConfig c = base;
   c.source = name;
   Reader r(root, name);
   runtime::StackConfig& s = c.stack;
@@ -212,6 +225,17 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
                          {"travel", &c.touch_xy.travel},
                          {"period", &c.touch_xy.period}});
 
+  PushParticleParams& pp = c.push_particle;
+  r.numbers("push_particle", {{"x", &pp.x},
+                              {"y", &pp.y},
+                              {"radius", &pp.radius},
+                              {"apex_height", &pp.apex_height},
+                              {"gap", &pp.gap},
+                              {"push", &pp.push},
+                              {"speed", &pp.speed},
+                              {"hold", &pp.hold}});
+  r.string("push_particle", "material", pp.material);
+
   r.integer("render", "width", c.render.width);
   r.integer("render", "height", c.render.height);
   r.check_all_used();
@@ -220,6 +244,10 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name) 
 
 ExperimentConfig load_config(const std::filesystem::path& path) {
   return parse_config(read_text_file(path), path.string());
+}
+
+ExperimentConfig load_config(const std::filesystem::path& path, const ExperimentConfig& base) {
+  return parse_config(read_text_file(path), path.string(), base);
 }
 
 }  // namespace telenano::experiment

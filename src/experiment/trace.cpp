@@ -22,21 +22,29 @@ TraceRow step_and_trace(runtime::TeleopStack& stack) {
   r.gap = truth.tip->gap_undeflected;
   r.base_height = truth.p_base_S.z() - stack.start().z();
   r.contact = snap.sensed.in_contact;
+  if (const objects::ObjectWorld* w = stack.object_world(); w != nullptr && w->size() > 0) {
+    r.object_S = w->object(0).centre_S();  // the session is stepped here, not on its thread
+    r.object_mode = static_cast<std::uint8_t>(w->object(0).mode);
+  }
   return r;
 }
 
-void write_trace_csv(const std::vector<TraceRow>& rows, const std::filesystem::path& path) {
+void write_trace_csv(const std::vector<TraceRow>& rows, const std::filesystem::path& path, bool with_object) {
   std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "w"), &std::fclose);
   if (!f) throw FileError(path.string(), "cannot be written");
   std::fputs(
       "t_s,master_x_m,master_y_m,master_z_m,slave_x_m,slave_y_m,slave_z_m,deflection_m,"
-      "fx_N,fy_N,fz_N,hand_fx_N,hand_fy_N,hand_fz_N,gap_m,base_height_m,contact\n",
+      "fx_N,fy_N,fz_N,hand_fx_N,hand_fy_N,hand_fz_N,gap_m,base_height_m,contact",
       f.get());
-  for (const TraceRow& r : rows)
+  std::fputs(with_object ? ",object_x_m,object_y_m\n" : "\n", f.get());
+  for (const TraceRow& r : rows) {
     std::fprintf(f.get(),
-                 "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n",
+                 "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d",
                  r.t, r.p_DM.x(), r.p_DM.y(), r.p_DM.z(), r.p_ST.x(), r.p_ST.y(), r.p_ST.z(), r.deflection, r.f_T_S.x(),
                  r.f_T_S.y(), r.f_T_S.z(), r.f_DM.x(), r.f_DM.y(), r.f_DM.z(), r.gap, r.base_height, r.contact ? 1 : 0);
+    if (with_object) std::fprintf(f.get(), ",%.17g,%.17g", r.object_S.x(), r.object_S.y());
+    std::fputc('\n', f.get());
+  }
   if (std::ferror(f.get()) != 0 || std::fflush(f.get()) != 0) throw FileError(path.string(), "write failed");
 }
 

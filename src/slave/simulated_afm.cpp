@@ -271,7 +271,12 @@ void SimulatedAfm::substep(double h) noexcept {
     status_.flags |= status_flags::kSensorSaturated;
     ++status_.warnings.sensor_saturations;
   }
-  const Vec3 f_est = sensor_.estimate(br.deflection, br.lateral_deflection, tip_.output.normal_S, p_.estimation);
+  // The deflection is split along the normal of the contact that carries the
+  // load: the surface's, or an object's when the tip pushes harder on it.
+  const bool on_object = world_ != nullptr && object_.geometry.object != objects::kNoObject &&
+                         std::abs(object_.contact.normal_force) > std::abs(tip_.output.normal_force);
+  const Vec3 f_est = sensor_.estimate(br.deflection, br.lateral_deflection,
+                                      on_object ? object_.geometry.normal_S : tip_.output.normal_S, p_.estimation);
   const double fmag = f_est.norm();
   status_.peak_force = std::max(status_.peak_force, fmag);
   if (fmag > max_force_) {

@@ -16,6 +16,7 @@
 //                alpha_p, alpha_f, passivity, local_damping
 //   [loop]       rate_hz, max_substep, seed
 //   [touch_xy]   height, offset, travel, period
+//   [push_particle] x, y, radius, material, apex_height, gap, push, speed, hold
 //   [render]     width, height
 // An unknown key or table, a value of the wrong type or a syntax error is a
 // FormatError naming the file, the key and (for syntax) the line. Values are
@@ -40,6 +41,24 @@ struct TouchXyParams {
   double period = 4.0;     // one out-and-back [s]
 };
 
+// push-particle (docs/objects.md, "Experiments"): a sphere on the substrate,
+// the tip brought to its -x side and the master moved to push it along +x.
+struct PushParticleParams {
+  double x = 1.0e-6, y = 1.0e-6;  // the sphere's centre [m] (the middle of the 2 um scan)
+  double radius = 25e-9;          // [m]: a 50 nm gold colloid, as pushed by Sitti & Hashimoto (2000)
+  std::string material = "gold";
+  // The tip's apex above the substrate while it pushes [m]: well below the
+  // sphere's centre (a push 20 deg below the horizontal), and high enough
+  // that the tilted beam, which dips about 0.1 nm per nN pushed along x,
+  // keeps the tip off the substrate (at 2 nm it lands there and the push
+  // becomes a contact-mode sweep with the substrate's friction in it).
+  double apex_height = 8e-9;
+  double gap = 1e-9;      // tip-sphere gap at the start [m]
+  double push = 300e-9;   // commanded tip travel along +x [m] (the 300 nm)
+  double speed = 100e-9;  // [m/s]: 3 s for the push, a slow quasi-static push
+  double hold = 0.3;      // still before and after the push [s]
+};
+
 struct RenderParams {
   std::size_t width = 800;   // frames of deform-sequence [px]
   std::size_t height = 600;  // [px]
@@ -48,6 +67,7 @@ struct RenderParams {
 struct ExperimentConfig {
   runtime::StackConfig stack;  // surface, device, controller, instrument, loop
   TouchXyParams touch_xy;
+  PushParticleParams push_particle;
   RenderParams render;
   std::string source = "built-in paper defaults";  // where it was read from
 };
@@ -55,10 +75,16 @@ struct ExperimentConfig {
 // The paper's values (identical to configs/paper.toml).
 ExperimentConfig paper_config();
 
-// Reads a TOML file over the paper defaults. Throws FileError / FormatError.
+// The pushing experiments' defaults (identical to configs/push-particle.toml):
+// the paper's tip, cantilever and loop over a flat silicon substrate.
+ExperimentConfig push_config();
+
+// Reads a TOML file over `base` (default: the paper defaults). Throws FileError / FormatError.
 ExperimentConfig load_config(const std::filesystem::path& path);
+ExperimentConfig load_config(const std::filesystem::path& path, const ExperimentConfig& base);
 
 // The same from TOML text (`name` is used in messages).
 ExperimentConfig parse_config(const std::string& text, const std::string& name);
+ExperimentConfig parse_config(const std::string& text, const std::string& name, const ExperimentConfig& base);
 
 }  // namespace telenano::experiment

@@ -1,0 +1,196 @@
+#include "telenano/experiment/push_particle.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "recorded_run.hpp"
+#include "telenano/core/error.hpp"
+#include "telenano/core/validate.hpp"
+#include "telenano/experiment/plot.hpp"
+#include "telenano/objects/pushing.hpp"
+#include "telenano/objects/scene_file.hpp"
+#include "telenano/physics/materials.hpp"
+#include "telenano/surface/sampling.hpp"
+#include "telenano/viewer/image.hpp"
+#include "telenano/viewer/object_glyphs.hpp"
+#include "telenano/viewer/still.hpp"
+
+namespace telenano::experiment {
+
+BreakAwayPrediction predict_break_away(const objects::ObjectState& o, const objects::ObjectWorldParameters& w,
+                                       double tip_radius, double tip_centre_height) {
+  const double R = o.radius;
+  // The line of centres from the sphere to the tip: n_z up, s along the push.
+  const double nz = std::clamp((tip_centre_height - R) / (tip_radius + R), -1.0, 1.0);
+  const double s = std::sqrt(1.0 - nz * nz);
+  const double held = o.weight + o.adhesion;  // N_s without the push [N]
+  const double xi = w.rolling_distance_per_radius * R;
+  const double h = R * nz + R;  // the push's height above the substrate contact [m]
+  // F_n the contact force along the line: the lateral load F_n s reaches
+  //   slide: F_n s = mu (held + F_n nz)
+  //   roll:  F_n s h = xi (held + F_n nz) + mu_t F_n R
+  // (the thresholds of objects/pushing.hpp with N_s = held + F_n nz, N_t = F_n).
+  const double inf = std::numeric_limits<double>::infinity();
+  const double den_slide = s - o.friction * nz;
+  const double den_roll = s * h - xi * nz - w.tip_friction * R;
+  const double slide = den_slide > 0.0 ? s * o.friction * held / den_slide : inf;
+  const double roll = den_roll > 0.0 ? s * xi * held / den_roll : inf;
+  BreakAwayPrediction p;
+  p.lateral_force = std::min(slide, roll);
+  p.mode = roll <= slide ? objects::PushMode::kRolling : objects::PushMode::kSliding;
+  p.push_angle = std::asin(nz);
+  return p;
+}
+
+namespace {
+
+void check(const PushParticleParams& p) {
+  require_positive("push_particle.radius", p.radius);
+  require_positive("push_particle.apex_height", p.apex_height);
+  require_positive("push_particle.gap", p.gap);
+  require_positive("push_particle.push", p.push);
+  require_positive("push_particle.speed", p.speed);
+  require_non_negative("push_particle.hold", p.hold);
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidParameter("push_particle.x", p.x, "must be finite");
+  if (!(p.apex_height < 2.0 * p.radius))
+    throw InvalidParameter("push_particle.apex_height", p.apex_height, "must be below the sphere's top (2 radius)");
+}
+
+// The view of one moment: the scan from above, the objects, the tip and its force.
+void write_frame(const runtime::TeleopStack& stack, const objects::ObjectWorld& world, const Vec3& tip_S,
+                 const Vec3& force_S, const RenderParams& size, const std::filesystem::path& png) {
+  objects::Scene now;
+  for (const objects::ObjectState& o : world.objects()) {
+    const std::string material(physics::materials()[o.material].name);
+    if (o.kind == objects::ObjectKind::kSphere) {
+      now.spheres.push_back({o.end0_S, o.radius, material});
+    } else {
+      now.rods.push_back({o.end0_S, o.end1_S, o.radius, material});
+    }
+  }
+  viewer::Scene scene;
+  scene.view = viewer::ViewMode::kImage2d;
+  scene.objects = viewer::object_glyphs(now);
+  if (!scene.objects.empty()) scene.objects[0].highlighted = true;  // the pushed one
+  scene.tip.p_ST = tip_S;
+  scene.tip.f_T_S = force_S;
+  scene.force.scale = viewer::ForceScale::kLog;
+  scene.force.floor = 0.01e-9;
+  scene.force.full_scale = 100e-9;
+  viewer::StillOptions still;
+  still.width = static_cast<int>(size.width);
+  still.height = static_cast<int>(size.height);
+  viewer::write_png(png, viewer::render_still(stack.scan(), scene, still));
+}
+
+}  // namespace
+
+PushParticleResult run_push_particle(const ExperimentConfig& config, const std::filesystem::path& out,
+                                     const Progress& progress) {
+  const PushParticleParams& pp = config.push_particle;
+  check(pp);
+  runtime::StackConfig sc = config.stack;
+  // The particle first, then the configuration's own objects, if any.
+  objects::Scene scene = sc.objects_file.empty() ? sc.objects : objects::load_scene(sc.objects_file);
+  scene.spheres.insert(scene.spheres.begin(), objects::Sphere{Vec3(pp.x, pp.y, 0.0), pp.radius, pp.material});
+  sc.objects_file.clear();
+  sc.objects = scene;
+
+  // Where the tip starts: beside the resting sphere, on the line of centres
+  // at `gap`, its apex `apex_height` above the substrate.
+  const surface::HeightMap scan = runtime::load_stack_scan(sc);
+  const objects::Scene rested = runtime::load_stack_objects(sc, scan);
+  const Vec3 c = rested.spheres[0].centre_S;
+  const double Rt = sc.afm.interaction.contact.radius;
+  const double bottom = c.z() - pp.radius;
+  const double dz = bottom + pp.apex_height + Rt - c.z();
+  const double reach = Rt + pp.radius + pp.gap;
+  const double dx = std::sqrt(std::max(0.0, reach * reach - dz * dz));
+  sc.start = runtime::StartPoint::kGiven;
+  sc.start_xyz = Vec3(c.x() - dx, c.y(), bottom + pp.apex_height);
+  sc.device = "scripted";
+  const double t_push = pp.push / pp.speed;
+  const Vec3 along(pp.push / sc.position_scale, 0.0, 0.0);  // x of D is x of S
+  sc.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman},
+                  {pp.hold, Vec3::Zero(), master::kButtonDeadman},
+                  {pp.hold + t_push, along, master::kButtonDeadman},
+                  {2.0 * pp.hold + t_push, along, master::kButtonDeadman}};
+
+  runtime::TeleopStack stack(sc);
+  const objects::ObjectWorld& world = *stack.object_world();
+  PushParticleResult r;
+  r.stack = sc;
+  r.push_distance_m = pp.push;
+  const BreakAwayPrediction pred = predict_break_away(world.object(0), sc.object_world, Rt, pp.apex_height + Rt);
+  r.predicted_critical_force_N = pred.lateral_force;
+  r.predicted_mode = std::string(objects::mode_name(pred.mode));
+  if (!out.empty()) {
+    std::filesystem::create_directories(out);
+    write_frame(stack, world, sc.start_xyz, Vec3::Zero(), config.render, out / "before.png");
+  }
+  const Vec3 start_centre = world.object(0).centre_S();
+  r.trace = run_recorded(stack, ticks_for(2.0 * pp.hold + t_push, sc.session.rate_hz), out, progress);
+
+  // The break-away: the sphere's first forward moves under a push (the tip
+  // pressed on it: sensed F_x < 0). The sensed lateral force of the first
+  // kBreakAwayTicks of them, median, is the measurement: one tick's reading
+  // carries the bridge's noise, and the push rides on the threshold
+  // (kinetic_fraction 1) once the sphere moves.
+  constexpr std::size_t kBreakAwayTicks = 25;
+  std::vector<double> pushed;
+  std::array<std::size_t, 7> mode_ticks{};
+  for (std::size_t i = 1; i < r.trace.size(); ++i) {
+    const TraceRow& row = r.trace[i];
+    const Vec3 d = row.object_S - start_centre;
+    r.lateral_deviation_m = std::max(r.lateral_deviation_m, std::abs(d.y()));
+    const bool forward = row.object_S.x() > r.trace[i - 1].object_S.x();
+    if (forward && row.f_T_S.x() < 0.0) {
+      if (r.break_away_t < 0.0) r.break_away_t = row.t;
+      if (pushed.size() < kBreakAwayTicks) pushed.push_back(-row.f_T_S.x());
+    }
+    if (row.object_mode < mode_ticks.size() && row.object_S != r.trace[i - 1].object_S) ++mode_ticks[row.object_mode];
+  }
+  if (!pushed.empty()) {
+    std::nth_element(pushed.begin(), pushed.begin() + static_cast<std::ptrdiff_t>(pushed.size() / 2), pushed.end());
+    r.critical_force_N = pushed[pushed.size() / 2];
+  }
+  const objects::ObjectState& moved = world.object(0);
+  r.distance_m = moved.centre_S().x() - start_centre.x();
+  r.slip_events = moved.slip_events;
+  // The mode it moved in most; stick-slip where the model has a kinetic
+  // threshold below the static one and the sphere stopped and went again.
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < mode_ticks.size(); ++m)
+    if (mode_ticks[m] > mode_ticks[best]) best = m;
+  if (best == 0) {
+    r.mode = "stuck";
+  } else if (sc.object_world.kinetic_fraction < 1.0 && r.slip_events >= 3) {
+    r.mode = "stick-slip";
+  } else {
+    r.mode = std::string(objects::mode_name(static_cast<objects::PushMode>(best)));
+  }
+  if (!out.empty()) {
+    write_trace_csv(r.trace, out / "trace.csv", true);
+    plot_force_figure(r.trace, {"push-particle: a gold sphere pushed along +x", {0}, {0, 2}}, out / "force.png");
+    write_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, config.render, out / "after.png");
+    write_json({{"critical_force_N", r.critical_force_N},
+                {"predicted_critical_force_N", r.predicted_critical_force_N},
+                {"predicted_mode", r.predicted_mode},
+                {"mode", r.mode},
+                {"push_distance_m", r.push_distance_m},
+                {"distance_m", r.distance_m},
+                {"lateral_deviation_m", r.lateral_deviation_m},
+                {"slip_events", r.slip_events},
+                {"break_away_t_s", r.break_away_t},
+                {"ticks", r.trace.size()},
+                {"config", config.source}},
+               out / "summary.json");
+  }
+  return r;
+}
+
+}  // namespace telenano::experiment
