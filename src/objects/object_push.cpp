@@ -112,7 +112,11 @@ void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_cent
   const double n_per_length = substrate_load(o.weight, o.adhesion, -f.z() / L);
   const double fpl = o.friction * n_per_length;
   const double thr = rod_rotation_threshold(fpl, L, e);
-  const double strain = rod_peak_strain(P, L, o.radius, o.youngs_modulus, o.second_moment);
+  // The bending of the load pattern the push moves the rod with: friction
+  // reversing at the A.2 pivot for an off-centre push, uniform (A.3's
+  // P L / 8) for a near-central one, which translates.
+  const double bend_arm = std::abs(e) < kCentralPushFraction * L ? 0.0 : e;
+  const double strain = rod_push_peak_strain(P, L, bend_arm, o.radius, o.youngs_modulus, o.second_moment);
   last_.lateral_load = P;
   last_.threshold = thr;
   last_.substrate_load = n_per_length;

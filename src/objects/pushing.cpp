@@ -86,6 +86,27 @@ double rod_peak_strain(double push, double length, double outer_radius, double y
   return push * length * outer_radius / (8.0 * youngs_modulus * second_moment);
 }
 
+double rod_push_peak_moment(double push, double length, double arm) noexcept {
+  const double half = 0.5 * length;
+  const double e = std::min(std::abs(arm), half);
+  // The rotation threshold per unit friction, P_thr / f = 2 |c| (A.2).
+  const double span = std::sqrt(length * length + 4.0 * e * e) - 2.0 * e;
+  if (!(span > 0.0)) return 0.0;
+  const double q0 = push / span;
+  // From the free end x = -L/2: V = q0 (x + L/2), M = q0 (x + L/2)^2 / 2 up
+  // to the pivot, x = -L/2 + s; past it V = q0 (2 s - (x + L/2)), zero at
+  // x + L/2 = 2 s, where M = q0 s^2. Under the push and beyond, only the
+  // -q0 on [e, L/2] acts from the other free end: M(e) = -q0 (L/2 - e)^2 / 2.
+  const double s = half - 0.5 * span;
+  const double tail = half - e;
+  return q0 * std::max(s * s, 0.5 * tail * tail);
+}
+
+double rod_push_peak_strain(double push, double length, double arm, double outer_radius, double youngs_modulus,
+                            double second_moment) noexcept {
+  return rod_push_peak_moment(push, length, arm) * outer_radius / (youngs_modulus * second_moment);
+}
+
 double cylinder_adhesion_per_length(double hamaker, double radius) noexcept {
   return hamaker * std::sqrt(radius) / (8.0 * std::numbers::sqrt2 * std::pow(kCutoffD0, 2.5));
 }

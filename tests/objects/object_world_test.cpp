@@ -231,6 +231,67 @@ TEST(ObjectWorld, RodBreaksPastTheBreakingStrainAndCountsExhaustedCapacity) {
   EXPECT_NEAR(full.object(0).length(), L, 1e-15);
 }
 
+// A 234 nm, 5 nm tube on silicon: f = mu f_ad', f L^2 r_o / (E I) = 0.867.
+// Pushed at e = 0.4 L just past its rotation threshold it turns, with the
+// peak strain of the turning rod, M = f s^2 (pushing.hpp): 5.9 %, 0.54 of
+// the 10.9 % of the 1.01 f L a push at its middle needs to move it. The
+// breaking strain, 6.3 %, lies between: it turns whole where the middle push
+// breaks it. At this arm the turning rod's strain is 1.12 times the central
+// formula's for the same load.
+TEST(ObjectWorld, RodPushedNearItsEndTurnsWholeWhereAMiddlePushBreaksIt) {
+  const surface::HeightMap map = flat_map();
+  Scene s;
+  s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.634e-6, 0.5e-6, 5e-9));
+  const Scene sc = rested(s, map);
+  ObjectWorld w(sc, map, ObjectWorldParameters{});
+  const ObjectState o = w.object(0);
+  const double L = o.length(), f = o.friction * (o.weight + o.adhesion);
+  const double e = 0.4 * L, P = 1.01 * rod_rotation_threshold(f, L, e);
+  const double off = rod_push_peak_strain(P, L, e, o.radius, o.youngs_modulus, o.second_moment);
+  const double mid = rod_peak_strain(1.01 * f * L, L, o.radius, o.youngs_modulus, o.second_moment);
+  ASSERT_LT(off, o.breaking_strain);
+  ASSERT_GT(mid, o.breaking_strain);
+  const Vec3 centre = o.centre_S(), down(0.0, -35e-9, 0.0);
+  const PushReport r = w.push(0, Vec3(0.0, P, 0.0), centre + Vec3(e, 0.0, 0.0) + down, 1e-6, 1e3);
+  EXPECT_FALSE(r.broke);
+  EXPECT_EQ(r.mode, PushMode::kRotating);
+  EXPECT_EQ(w.size(), 1u);
+  EXPECT_NEAR(r.strain, off, 1e-9 * off);
+  EXPECT_NEAR(r.strain / rod_peak_strain(P, L, o.radius, o.youngs_modulus, o.second_moment), 1.122499, 1e-5);
+  ObjectWorld m(sc, map, ObjectWorldParameters{});
+  const PushReport b = m.push(0, Vec3(0.0, 1.01 * f * L, 0.0), centre + down, 1e-6, 1e3);
+  EXPECT_TRUE(b.broke);
+  EXPECT_NEAR(b.strain, mid, 1e-9 * mid);
+  EXPECT_EQ(m.size(), 2u);
+}
+
+// The same tube pushed at e = L/4 just past its threshold, 0.624 f L: the
+// turning rod's peak strain, 3.2 %, is 0.47 of P L r_o / (8 E I) = 6.8 %,
+// past the breaking 6.3 %. It turns whole; the same load at its middle
+// breaks it.
+TEST(ObjectWorld, RodPushedAtAQuarterTurnsWholeUnderALoadThatBreaksItAtTheMiddle) {
+  const surface::HeightMap map = flat_map();
+  Scene s;
+  s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.634e-6, 0.5e-6, 5e-9));
+  const Scene sc = rested(s, map);
+  ObjectWorld w(sc, map, ObjectWorldParameters{});
+  const ObjectState o = w.object(0);
+  const double L = o.length(), f = o.friction * (o.weight + o.adhesion);
+  const double e = 0.25 * L, P = 1.01 * rod_rotation_threshold(f, L, e);
+  const double central = rod_peak_strain(P, L, o.radius, o.youngs_modulus, o.second_moment);
+  ASSERT_GT(central, o.breaking_strain);
+  const Vec3 centre = o.centre_S(), down(0.0, -35e-9, 0.0);
+  const PushReport r = w.push(0, Vec3(0.0, P, 0.0), centre + Vec3(e, 0.0, 0.0) + down, 1e-6, 1e3);
+  EXPECT_FALSE(r.broke);
+  EXPECT_EQ(r.mode, PushMode::kRotating);
+  EXPECT_NEAR(r.strain / central, 2.0 * std::pow(1.5 - std::sqrt(1.25), 2) / (std::sqrt(1.25) - 0.5), 1e-6);
+  EXPECT_LT(r.strain, o.breaking_strain);
+  ObjectWorld m(sc, map, ObjectWorldParameters{});
+  const PushReport b = m.push(0, Vec3(0.0, P, 0.0), centre + down, 1e-6, 1e3);
+  EXPECT_TRUE(b.broke);
+  EXPECT_NEAR(b.strain, central, 1e-9 * central);
+}
+
 TEST(ObjectWorld, SnapshotCopiesTheObjects) {
   const surface::HeightMap map = flat_map();
   Scene s;

@@ -44,6 +44,102 @@ TEST(Pushing, RodBendingStrainIsTheNotesFormula) {
   EXPECT_NEAR(rod_peak_strain(P, L, ro, E, I), 0.0415, 0.0005);
 }
 
+// The peak moment of a rod at its rotation threshold, found by brute force:
+// the loads (friction +f beyond the A.2 pivot, -f on the push's side, P at
+// e) integrated cell by cell from the free end x = -L/2, V' = q, M' = V,
+// each cell's load and first moment taken exactly, the largest |M| over the
+// nodes (h = L / 200000).
+double brute_force_peak_moment(double f, double L, double e) {
+  const double P = rod_rotation_threshold(f, L, e), c = std::copysign(1.0, e) * rod_pivot(f, P);
+  const double sgn = e >= 0.0 ? 1.0 : -1.0;  // the push's side of the pivot
+  const int n = 200000;
+  const double h = L / n;
+  // The load on [a, b] and its moment about b, for q = q_side piecewise.
+  const auto piece = [&](double a, double b, double q, double& Q, double& R) {
+    if (!(b > a)) return;
+    Q += q * (b - a);
+    R += q * (b - a) * (b - 0.5 * (a + b));
+  };
+  double V = 0.0, M = 0.0, peak = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double a = -L / 2 + i * h, b = a + h;
+    double Q = 0.0, R = 0.0;
+    const double qlo = sgn > 0.0 ? f : -f;  // x < c: +f for a push at e > 0
+    piece(a, std::min(b, c), qlo, Q, R);
+    piece(std::max(a, c), b, -qlo, Q, R);
+    if (e >= a && e < b) {
+      Q += P;
+      R += P * (b - e);
+    }
+    M += V * h + R;
+    V += Q;
+    peak = std::max(peak, std::abs(M));
+  }
+  EXPECT_NEAR(V, 0.0, 1e-9 * f * L) << e;      // force balance
+  EXPECT_NEAR(M, 0.0, 1e-9 * f * L * L) << e;  // moment balance: the far end is free
+  return peak;
+}
+
+// e = 0 is the notes' central push, M = P L / 8 (A.3).
+TEST(Pushing, RodPushPeakMomentAtTheCentreIsPLOver8) {
+  for (const double L : {100e-9, 400e-9, 1.5e-6}) {
+    for (const double P : {1e-12, 20e-9, 3e-6}) {
+      EXPECT_NEAR(rod_push_peak_moment(P, L, 0.0), P * L / 8.0, 1e-12 * P * L / 8.0);
+    }
+  }
+  const double ro = 5e-9, I = tube_second_moment(ro, ro - 0.34e-9), E = 1e12;
+  EXPECT_NEAR(rod_push_peak_strain(20e-9, 400e-9, 0.0, ro, E, I), rod_peak_strain(20e-9, 400e-9, ro, E, I),
+              1e-12 * rod_peak_strain(20e-9, 400e-9, ro, E, I));
+  EXPECT_NEAR(rod_push_peak_strain(20e-9, 400e-9, 0.1e-6, ro, E, I),
+              rod_push_peak_moment(20e-9, 400e-9, 0.1e-6) * ro / (E * I), 1e-15);
+}
+
+// The closed form against the brute-force integration, at the rotation
+// threshold (the load pattern with q0 = f), both signs of e.
+TEST(Pushing, RodPushPeakMomentMatchesABruteForceIntegration) {
+  const double f = 0.17, L = 500e-9;
+  for (const double r : {0.1, 0.25, 0.4}) {
+    for (const double sg : {1.0, -1.0}) {
+      const double e = sg * r * L, P = rod_rotation_threshold(f, L, e);
+      const double M = rod_push_peak_moment(P, L, e);
+      EXPECT_NEAR(M, brute_force_peak_moment(f, L, e), 1e-6 * M) << e / L;
+    }
+  }
+}
+
+// e/L = 0.4 at its threshold, P = f L (sqrt(1.64) - 0.8): the peak is
+// f s^2 at the shear's zero, s = L (1.8 - sqrt(1.64)) / 2, so against the
+// central push at its threshold f L it is 2 (1.8 - sqrt(1.64))^2 = 0.5395;
+// against a central push of the same P, 2 (1.8 - sqrt(1.64))^2 / (sqrt(1.64)
+// - 0.8) = 1.1225: at this arm the turning rod bends more than P L / 8.
+TEST(Pushing, RodPushedNearItsEndAtItsThresholdBendsLessThanAtTheCentre) {
+  const double f = 0.17, L = 500e-9, e = 0.4 * L;
+  const double P = rod_rotation_threshold(f, L, e);
+  const double M = rod_push_peak_moment(P, L, e);
+  const double at_threshold = M / rod_push_peak_moment(f * L, L, 0.0);
+  const double same_load = M / rod_push_peak_moment(P, L, 0.0);
+  const double k = 1.8 - std::sqrt(1.64);
+  EXPECT_NEAR(at_threshold, 2.0 * k * k, 1e-6);
+  EXPECT_NEAR(at_threshold, 0.539501, 1e-6);
+  EXPECT_NEAR(same_load, 2.0 * k * k / (std::sqrt(1.64) - 0.8), 1e-6);
+  EXPECT_NEAR(same_load, 1.122499, 1e-6);
+  // At e/L = 0.25 the same load bends it less than half as much as at the centre.
+  const double e2 = 0.25 * L, P2 = rod_rotation_threshold(f, L, e2);
+  const double k2 = 1.0 - (std::sqrt(1.25) - 0.5);
+  EXPECT_NEAR(rod_push_peak_moment(P2, L, e2) / rod_push_peak_moment(P2, L, 0.0),
+              2.0 * k2 * k2 / (std::sqrt(1.25) - 0.5), 1e-6);
+  EXPECT_LT(rod_push_peak_moment(P2, L, e2) / rod_push_peak_moment(P2, L, 0.0), 0.48);
+}
+
+TEST(Pushing, RodPushPeakMomentIsSymmetricInTheSidePushed) {
+  const double L = 300e-9, P = 7e-9;
+  for (const double r : {0.0, 0.03, 0.1, 0.25, 0.4, 0.5}) {
+    EXPECT_DOUBLE_EQ(rod_push_peak_moment(P, L, -r * L), rod_push_peak_moment(P, L, r * L)) << r;
+  }
+  // Past the end is the end.
+  EXPECT_DOUBLE_EQ(rod_push_peak_moment(P, L, 0.7 * L), rod_push_peak_moment(P, L, 0.5 * L));
+}
+
 // Notes A.1: slide mu N_s, roll (xi N_s + mu_t N_t R) / h, spin (3 pi/16) mu N_s a / e.
 TEST(Pushing, SphereThresholdsAreTheNotesFormulas) {
   const double W = 0.266, R = 25e-9;

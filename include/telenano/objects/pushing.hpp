@@ -67,8 +67,29 @@ double rod_pivot(double friction_per_length, double push) noexcept;
 double tube_second_moment(double outer_radius, double inner_radius) noexcept;
 // Peak bending strain of a whole rod sliding under a central push P with
 // uniform friction P / L: eps = P L r_o / (8 E I) [-] (notes A.3, derived).
+// It is the central case (e = 0) of rod_push_peak_strain below, kept for
+// the callers that push at mid-length.
 double rod_peak_strain(double push, double length, double outer_radius, double youngs_modulus,
                        double second_moment) noexcept;
+// Peak bending moment |M|max [N m] of a rigid rod on [-L/2, L/2] pushed
+// normal to its axis by P at x = e and held by friction that reverses at the
+// A.2 pivot c = -(sqrt(L^2 + 4 e^2) - 2|e|)/2 sgn(e): q = -q0 on the push's
+// side of c, +q0 beyond it, with q0 = P / (sqrt(L^2 + 4 e^2) - 2|e|), the
+// friction per length P mobilises (= f at the rotation threshold P = f (...),
+// where c = -P / (2 f)). The load is in force and moment balance for every
+// P; past the threshold q0 > f stands for the load the quasi-static model
+// does not resolve, as A.3's P / L does past f L. Euler-Bernoulli statics (Gere, Mechanics of Materials, ch. 4: V = int
+// q, M = int V from the free end) give, with s = L/2 - |c| and e >= 0,
+//   M_max = q0 max(s^2, (L/2 - e)^2 / 2),
+// s^2 at the zero of the shear x = 2c + L/2 (always between c and e), the
+// second under the push. e = 0: c = -L/2, q0 = P/L, M_max = P L/8 (A.3, the
+// value rod_peak_strain uses). Symmetric in the sign of e; |e| > L/2 is
+// taken as L/2 (notes A.2, A.3; derived).
+double rod_push_peak_moment(double push, double length, double arm) noexcept;
+// Peak bending strain of that rod, eps = M_max r_o / (E I) [-]; arm = 0 is
+// rod_peak_strain's P L r_o / (8 E I).
+double rod_push_peak_strain(double push, double length, double arm, double outer_radius, double youngs_modulus,
+                            double second_moment) noexcept;
 
 // Adhesion per length of a cylinder of radius R on a flat at contact,
 // A sqrt(R) / (8 sqrt(2) D0^(5/2)), D0 = 0.165 nm [N/m] (Israelachvili,
