@@ -192,6 +192,11 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
   r.number("cantilever", "yield_strength", cl.yield_strength);
   r.number("cantilever", "density", cl.density);
 
+  // One noise for the three stage axes' position sensors (the paper's stage: 0.05 nm).
+  double stage_noise = s.afm.stage.axes[0].sensor_noise;
+  r.number("stage", "sensor_noise", stage_noise);
+  for (auto& axis : s.afm.stage.axes) axis.sensor_noise = stage_noise;
+
   r.number("sensor", "sensitivity", s.afm.sensor.sensitivity);
   r.number("sensor", "electronic_noise", s.afm.sensor.electronic_noise);
   r.integer("sensor", "adc_bits", s.afm.sensor.adc_bits);

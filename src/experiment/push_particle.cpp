@@ -135,30 +135,34 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   const Vec3 start_centre = world.object(0).centre_S();
   r.trace = run_recorded(stack, ticks_for(2.0 * pp.hold + t_push, sc.session.rate_hz), out, progress);
 
-  // The break-away: the sphere's first forward moves under a push (the tip
-  // pressed on it: sensed F_x < 0). The sensed lateral force of the first
-  // kBreakAwayTicks of them, median, is the measurement: one tick's reading
-  // carries the bridge's noise, and the push rides on the threshold
-  // (kinetic_fraction 1) once the sphere moves.
+  // The break-away: the sphere moves, a substep at a time, whenever the
+  // tip's push passes its static threshold. critical_force_N is the least
+  // lateral load that moved it (ObjectState::break_away_load): each tick's
+  // stage step loads the contact past the threshold by what the tip moved in
+  // a substep, so single moves overshoot it; the least of them does not.
+  // The sensor's reading, the median of the kBreakAwayTicks forward pushes
+  // from the first one on (one reading carries the bridge's noise and ADC
+  // step), is sensed_critical_force_N.
   constexpr std::size_t kBreakAwayTicks = 25;
-  std::vector<double> pushed;
+  std::vector<double> sensed;
   std::array<std::size_t, 7> mode_ticks{};
   for (std::size_t i = 1; i < r.trace.size(); ++i) {
     const TraceRow& row = r.trace[i];
     const Vec3 d = row.object_S - start_centre;
     r.lateral_deviation_m = std::max(r.lateral_deviation_m, std::abs(d.y()));
     const bool forward = row.object_S.x() > r.trace[i - 1].object_S.x();
-    if (forward && row.f_T_S.x() < 0.0) {
+    if (forward && row.f_truth_S.x() < 0.0) {
       if (r.break_away_t < 0.0) r.break_away_t = row.t;
-      if (pushed.size() < kBreakAwayTicks) pushed.push_back(-row.f_T_S.x());
+      if (sensed.size() < kBreakAwayTicks) sensed.push_back(-row.f_T_S.x());
     }
-    if (row.object_mode < mode_ticks.size() && row.object_S != r.trace[i - 1].object_S) ++mode_ticks[row.object_mode];
+    if (row.object_mode < mode_ticks.size() && forward) ++mode_ticks[row.object_mode];
   }
-  if (!pushed.empty()) {
-    std::nth_element(pushed.begin(), pushed.begin() + static_cast<std::ptrdiff_t>(pushed.size() / 2), pushed.end());
-    r.critical_force_N = pushed[pushed.size() / 2];
+  if (!sensed.empty()) {
+    std::nth_element(sensed.begin(), sensed.begin() + static_cast<std::ptrdiff_t>(sensed.size() / 2), sensed.end());
+    r.sensed_critical_force_N = sensed[sensed.size() / 2];
   }
   const objects::ObjectState& moved = world.object(0);
+  r.critical_force_N = moved.break_away_load;
   r.distance_m = moved.centre_S().x() - start_centre.x();
   r.slip_events = moved.slip_events;
   // The mode it moved in most; stick-slip where the model has a kinetic
@@ -179,6 +183,7 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
     write_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, config.render, out / "after.png");
     write_json({{"critical_force_N", r.critical_force_N},
                 {"predicted_critical_force_N", r.predicted_critical_force_N},
+                {"sensed_critical_force_N", r.sensed_critical_force_N},
                 {"predicted_mode", r.predicted_mode},
                 {"mode", r.mode},
                 {"push_distance_m", r.push_distance_m},

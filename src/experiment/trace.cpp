@@ -24,7 +24,8 @@ TraceRow step_and_trace(runtime::TeleopStack& stack) {
   r.contact = snap.sensed.in_contact;
   if (const objects::ObjectWorld* w = stack.object_world(); w != nullptr && w->size() > 0) {
     r.object_S = w->object(0).centre_S();  // the session is stepped here, not on its thread
-    r.object_mode = static_cast<std::uint8_t>(w->object(0).mode);
+    r.object_mode = static_cast<std::uint8_t>(w->object(0).moving_mode);
+    r.f_truth_S = truth.tip->f_T_S;
   }
   return r;
 }
@@ -36,13 +37,15 @@ void write_trace_csv(const std::vector<TraceRow>& rows, const std::filesystem::p
       "t_s,master_x_m,master_y_m,master_z_m,slave_x_m,slave_y_m,slave_z_m,deflection_m,"
       "fx_N,fy_N,fz_N,hand_fx_N,hand_fy_N,hand_fz_N,gap_m,base_height_m,contact",
       f.get());
-  std::fputs(with_object ? ",object_x_m,object_y_m\n" : "\n", f.get());
+  std::fputs(with_object ? ",object_x_m,object_y_m,tip_fx_N,tip_fy_N,tip_fz_N\n" : "\n", f.get());
   for (const TraceRow& r : rows) {
     std::fprintf(f.get(),
                  "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%d",
                  r.t, r.p_DM.x(), r.p_DM.y(), r.p_DM.z(), r.p_ST.x(), r.p_ST.y(), r.p_ST.z(), r.deflection, r.f_T_S.x(),
                  r.f_T_S.y(), r.f_T_S.z(), r.f_DM.x(), r.f_DM.y(), r.f_DM.z(), r.gap, r.base_height, r.contact ? 1 : 0);
-    if (with_object) std::fprintf(f.get(), ",%.17g,%.17g", r.object_S.x(), r.object_S.y());
+    if (with_object)
+      std::fprintf(f.get(), ",%.17g,%.17g,%.17g,%.17g,%.17g", r.object_S.x(), r.object_S.y(), r.f_truth_S.x(),
+                   r.f_truth_S.y(), r.f_truth_S.z());
     std::fputc('\n', f.get());
   }
   if (std::ferror(f.get()) != 0 || std::fflush(f.get()) != 0) throw FileError(path.string(), "write failed");

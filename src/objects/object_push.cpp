@@ -40,18 +40,33 @@ Vec3 unit_or(const Vec3& v, const Vec3& fallback) noexcept {
 const PushReport& ObjectWorld::push(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S,
                                     double dt, double load_stiffness) noexcept {
   (void)dt;  // the quasi-static response does not depend on the time step
+  return respond(object, force_on_object_S, tip_centre_S, PushResponse{load_stiffness, -1.0, false});
+}
+
+const PushReport& ObjectWorld::push_by(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S,
+                                       double travel) noexcept {
+  return respond(object, force_on_object_S, tip_centre_S, PushResponse{0.0, std::max(0.0, travel), false});
+}
+
+const PushReport& ObjectWorld::assess(std::uint32_t object, const Vec3& force_on_object_S,
+                                      const Vec3& tip_centre_S) noexcept {
+  return respond(object, force_on_object_S, tip_centre_S, PushResponse{0.0, -1.0, true});
+}
+
+const PushReport& ObjectWorld::respond(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S,
+                                       const PushResponse& how) noexcept {
   last_ = PushReport{};
   last_.object = object;
   if (object >= objects_.size() || !force_on_object_S.allFinite() || !tip_centre_S.allFinite()) return last_;
-  ++counters_.pushes;
+  if (!how.dry) ++counters_.pushes;
   if (objects_[object].kind == ObjectKind::kSphere) {
-    push_sphere(objects_[object], force_on_object_S, tip_centre_S, load_stiffness);
+    push_sphere(objects_[object], force_on_object_S, tip_centre_S, how);
     if (last_.moved > 0.0) {
       reindex(object);
       separate_from(object, force_on_object_S);
     }
   } else {
-    push_rod(object, force_on_object_S, tip_centre_S, load_stiffness);
+    push_rod(object, force_on_object_S, tip_centre_S, how);
   }
   return last_;
 }
@@ -65,12 +80,13 @@ void ObjectWorld::note_motion(ObjectState& o, PushMode mode, bool moved) noexcep
     }
   }
   if (moved || o.mode != mode) touch(static_cast<std::uint32_t>(&o - objects_.data()));
+  if (moved) o.moving_mode = mode;
   o.mode = mode;
   o.moved_last = moved;
   last_.mode = mode;
 }
 
-void ObjectWorld::push_sphere(ObjectState& o, const Vec3& f, const Vec3& tip_centre, double stiffness) noexcept {
+void ObjectWorld::push_sphere(ObjectState& o, const Vec3& f, const Vec3& tip_centre, const PushResponse& how) noexcept {
   const Vec3 c = o.end0_S;
   const double R = o.radius;
   const Vec3 n = unit_or(tip_centre - c, Vec3(0.0, 0.0, 1.0));
@@ -90,19 +106,25 @@ void ObjectWorld::push_sphere(ObjectState& o, const Vec3& f, const Vec3& tip_cen
   last_.threshold = thr;
   last_.lateral_load = F;
   last_.substrate_load = Ns;
+  last_.mode = F > 0.0 && F >= thr ? lowest_sphere_mode(t) : PushMode::kStuck;
+  if (how.dry) return;
   if (!(F > 0.0) || F < thr) {
     note_motion(o, PushMode::kStuck, false);
     return;
   }
-  const double d = slip_distance(F, p_.kinetic_fraction * thr, n, stiffness, p_.max_step);
+  const double d = how.travel >= 0.0 ? std::min(how.travel, p_.max_step)
+                                     : slip_distance(F, p_.kinetic_fraction * thr, n, how.stiffness, p_.max_step);
   const Vec3 before = o.end0_S;
   shift(o, lat / F * d);
   last_.moved = (o.end0_S - before).head<2>().norm();
   const bool moved = last_.moved > 0.0;  // not against the scan's edge
+  // A push (the load away from the tip, not an adhered tip's pull) that moved it: its break-away.
+  if (moved && lat.dot(c - tip_centre) > 0.0 && (o.break_away_load == 0.0 || F < o.break_away_load))
+    o.break_away_load = F;
   note_motion(o, moved ? lowest_sphere_mode(t) : PushMode::kStuck, moved);
 }
 
-void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_centre, double stiffness) noexcept {
+void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_centre, const PushResponse& how) noexcept {
   ObjectState& o = objects_[id];
   const Vec3 axis = o.end1_S - o.end0_S;
   const double L = axis.norm();
@@ -128,6 +150,10 @@ void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_cent
   last_.threshold = thr;
   last_.substrate_load = n_per_length;
   last_.strain = strain;
+  last_.mode = !(P > 0.0) || P < thr                    ? PushMode::kStuck
+               : std::abs(e) < kCentralPushFraction * L ? PushMode::kBending
+                                                        : PushMode::kRotating;
+  if (how.dry) return;
   if (strain > o.peak_strain) {
     o.peak_strain = strain;
     touch(id);
@@ -141,7 +167,8 @@ void ObjectWorld::push_rod(std::uint32_t id, const Vec3& f, const Vec3& tip_cent
     note_motion(o, PushMode::kStuck, false);
     return;
   }
-  const double d = slip_distance(P, p_.kinetic_fraction * thr, n, stiffness, p_.max_step);
+  const double d = how.travel >= 0.0 ? std::min(how.travel, p_.max_step)
+                                     : slip_distance(P, p_.kinetic_fraction * thr, n, how.stiffness, p_.max_step);
   const Vec3 dir = p_vec / P;
   PushMode mode = PushMode::kBending;
   const Vec3 q_before = q;

@@ -96,9 +96,71 @@ void SimulatedAfm::solve_object_contact(double h) noexcept {
   t.p_BT_S += C * df;
   t.p_ST += C * df;
   object_.force_S = f_new;
-  if (c.object != objects::kNoObject) {
-    world_->push(c.object, -f_new, t.p_ST + Vec3(0.0, 0.0, p_.interaction.contact.radius), h, object_.load_stiffness);
+  if (c.object != objects::kNoObject) push_object(c, h);
+}
+
+// The contact force f(g) of the attached pair equals `target` [N] at the
+// gap returned [m], found by bisection on the attached branch, where f falls
+// as the gap opens; NaN when the branch does not reach it.
+double SimulatedAfm::attached_gap_for(const AdhesiveContact& contact, double target) const noexcept {
+  double lo = -0.5 * p_.interaction.contact.radius;  // deep in: repulsive
+  double hi = contact.md().jump_off_separation();    // the branch's end: most attractive
+  const double f_lo = contact.force_at(lo, true, false).f, f_hi = contact.force_at(hi, true, false).f;
+  if (!(target <= f_lo && target >= f_hi)) return std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (contact.force_at(mid, true, false).f > target ? lo : hi) = mid;
   }
+  return 0.5 * (lo + hi);
+}
+
+// The object under the tip's push: past its static threshold it moves just
+// so far that, the tip's deflection following, the contact's lateral load is
+// its kinetic threshold (the quasi-static slip, solved on the contact's own
+// force law); below it, it stays.
+void SimulatedAfm::push_object(const objects::ObjectContact& c, double h) noexcept {
+  TipInteractionOutput& t = tip_.output;
+  const Eigen::Matrix3d& C = interaction_.compliance();
+  const double Rt = p_.interaction.contact.radius;
+  const Vec3 centre = t.p_ST + Vec3(0.0, 0.0, Rt);
+  const Vec3 on_object = -object_.force_S;
+  const objects::PushReport assessed = world_->assess(c.object, on_object, centre);
+  const Vec3& n = c.normal_S;
+  const double s = std::hypot(n.x(), n.y());
+  const double fn = object_.contact.normal_force;
+  const bool past = assessed.mode != objects::PushMode::kStuck && object_.contact.md.attached && s > 1e-3;
+  if (!past) {
+    world_->push(c.object, on_object, centre, h, object_.load_stiffness);
+    return;
+  }
+  // The normal force whose lateral part is the kinetic threshold, on the
+  // side (push or pull) the load is on.
+  const double target = std::copysign(world_->parameters().kinetic_fraction * assessed.threshold / s, fn);
+  const AdhesiveContact& contact = object_models_[object_.model].contact;
+  const double g_target = attached_gap_for(contact, target);
+  if (!std::isfinite(g_target)) {
+    world_->push(c.object, on_object, centre, h, object_.load_stiffness);
+    return;
+  }
+  // g = g0 + c_nn f: the unloaded gap that gives it; the object's lateral
+  // travel opens (push) or closes (pull) the gap by s per metre.
+  const double cnn = n.dot(C * n);
+  const double g0_now = object_.contact.gap - cnn * fn;
+  const double g0_target = g_target - cnn * target;
+  world_->push_by(c.object, on_object, centre, std::abs(g0_target - g0_now) / s);
+  // The tip's contact with the object where it now lies.
+  const objects::ObjectContact moved = world_->contact_near(centre);
+  if (moved.object != c.object) return;
+  object_.geometry = moved;
+  const double g0 = moved.gap - moved.normal_S.dot(C * object_.force_S);
+  const double cn = moved.normal_S.dot(C * moved.normal_S);
+  const ForceAt fa = contact.settle(g0, cn, object_.contact, object_.warm_start, object_.counters);
+  const Vec3 f_new = fa.f * moved.normal_S;
+  const Vec3 df = f_new - object_.force_S;
+  t.f_T_S += df;
+  t.p_BT_S += C * df;
+  t.p_ST += C * df;
+  object_.force_S = f_new;
 }
 
 }  // namespace telenano::slave

@@ -35,7 +35,8 @@ BreakAwayPrediction predict_break_away(const objects::ObjectState& sphere, const
 
 struct PushParticleResult {
   std::vector<TraceRow> trace;
-  double critical_force_N = 0.0;            // sensed |F_x| on the tip at the break-away tick [N]
+  double critical_force_N = 0.0;            // lateral load of the push that broke the sphere away [N]
+  double sensed_critical_force_N = 0.0;     // the sensor's reading of it (median of the first pushes) [N]
   double predicted_critical_force_N = 0.0;  // predict_break_away's lateral force [N]
   std::string predicted_mode;               // its mode
   std::string mode;                         // "sliding", "rolling", "spinning" or "stick-slip"

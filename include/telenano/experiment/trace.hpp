@@ -11,24 +11,26 @@
 namespace telenano::experiment {
 
 struct TraceRow {
-  double t = 0.0;                // loop time [s]
-  Vec3 p_DM = Vec3::Zero();      // master position in D [m]
-  Vec3 p_ST = Vec3::Zero();      // sensed stage (undeflected tip) position in S [m]
-  double deflection = 0.0;       // measured cantilever deflection d_theta [m]
-  Vec3 f_T_S = Vec3::Zero();     // estimated tip force in S [N] (z > 0 repulsive)
-  Vec3 f_DM = Vec3::Zero();      // force sent to the operator's hand in D [N]
-  double gap = 0.0;              // undeflected tip-sample separation g0 along the normal (simulation truth) [m]
-  double base_height = 0.0;      // undeflected tip apex above the start point's surface height (truth) [m]
-  bool contact = false;          // tip attached (contact state)
-  Vec3 object_S = Vec3::Zero();  // the pushed object's centre in S (push experiments; truth) [m]
-  std::uint8_t object_mode = 0;  // what it did in this tick (objects::PushMode)
+  double t = 0.0;                 // loop time [s]
+  Vec3 p_DM = Vec3::Zero();       // master position in D [m]
+  Vec3 p_ST = Vec3::Zero();       // sensed stage (undeflected tip) position in S [m]
+  double deflection = 0.0;        // measured cantilever deflection d_theta [m]
+  Vec3 f_T_S = Vec3::Zero();      // estimated tip force in S [N] (z > 0 repulsive)
+  Vec3 f_DM = Vec3::Zero();       // force sent to the operator's hand in D [N]
+  double gap = 0.0;               // undeflected tip-sample separation g0 along the normal (simulation truth) [m]
+  double base_height = 0.0;       // undeflected tip apex above the start point's surface height (truth) [m]
+  bool contact = false;           // tip attached (contact state)
+  Vec3 object_S = Vec3::Zero();   // the pushed object's centre in S (push experiments; truth) [m]
+  std::uint8_t object_mode = 0;   // how it moved the last time it moved (objects::PushMode)
+  Vec3 f_truth_S = Vec3::Zero();  // force on the tip in S (simulation truth, push experiments) [N]
 };
 
 // Advances the stack's session by one tick and returns the row. Not real-time (reads the truth).
 TraceRow step_and_trace(runtime::TeleopStack& stack);
 
 // Writes the rows with a header line, full precision; `with_object` adds
-// object_x_m and object_y_m. Throws FileError naming the file.
+// object_x_m, object_y_m and the true tip force tip_fx_N, tip_fy_N, tip_fz_N.
+// Throws FileError naming the file.
 void write_trace_csv(const std::vector<TraceRow>& rows, const std::filesystem::path& path, bool with_object = false);
 
 }  // namespace telenano::experiment

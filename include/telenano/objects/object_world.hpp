@@ -61,6 +61,10 @@ struct ObjectState {
   double radius = 0.0;         // [m]
   std::uint16_t material = 0;  // index in physics::materials()
   PushMode mode = PushMode::kStuck;
+  PushMode moving_mode = PushMode::kStuck;  // how it moved the last time it moved
+  // The least lateral load of a push (away from the tip) that moved it [N]:
+  // its break-away load; 0 until a push moved it.
+  double break_away_load = 0.0;
   bool moved_last = false;        // the last push() moved it
   std::uint32_t slip_events = 0;  // stuck -> moving transitions
   double peak_strain = 0.0;       // largest bending strain seen (rods) [-]
@@ -167,13 +171,31 @@ class ObjectWorld {
   // it overlaps are pushed out along the line between them.
   const PushReport& push(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S, double dt,
                          double load_stiffness) noexcept;
+  // Real-time: what push() decides for this load (thresholds, mode, load,
+  // strain), without moving or changing anything but last_push().
+  const PushReport& assess(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S) noexcept;
+  // Real-time: push() with the pushed point's travel along the push given
+  // [m] (at most max_step), for a caller that solved its contact for the load
+  // to fall to the kinetic threshold; below the static threshold the object
+  // stays, as with push().
+  const PushReport& push_by(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S,
+                            double travel) noexcept;
 
   // Real-time: copies up to out.size() objects; returns how many.
   std::size_t snapshot(std::span<ObjectSnapshotEntry> out) const noexcept;
 
  private:
-  void push_sphere(ObjectState& o, const Vec3& force, const Vec3& tip_centre, double stiffness) noexcept;
-  void push_rod(std::uint32_t id, const Vec3& force, const Vec3& tip_centre, double stiffness) noexcept;
+  // How push(), push_by() and assess() respond: the load's stiffness for the
+  // linear slip estimate, or the travel given (>= 0), or nothing moved (dry).
+  struct PushResponse {
+    double stiffness = 0.0;  // [N/m]
+    double travel = -1.0;    // [m]; < 0: from the stiffness
+    bool dry = false;
+  };
+  const PushReport& respond(std::uint32_t object, const Vec3& force, const Vec3& tip_centre,
+                            const PushResponse& how) noexcept;
+  void push_sphere(ObjectState& o, const Vec3& force, const Vec3& tip_centre, const PushResponse& how) noexcept;
+  void push_rod(std::uint32_t id, const Vec3& force, const Vec3& tip_centre, const PushResponse& how) noexcept;
   bool break_rod(std::uint32_t id, const Vec3& at_S) noexcept;
   // Moves o by the lateral shift [m], z following the substrate, inside the area.
   void shift(ObjectState& o, const Vec3& shift_S) noexcept;
