@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -36,6 +37,7 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
   Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
   int count = 0;
+  double highest = -std::numeric_limits<double>::infinity();
   for (int i = -half; i <= half; ++i) {
     const auto r = static_cast<std::ptrdiff_t>(row) + i;
     if (r < 0 || r >= static_cast<std::ptrdiff_t>(m.yres)) continue;
@@ -46,7 +48,9 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
       Eigen::Matrix<double, 6, 1> f;
       f << 1.0, u, v, u * u, u * v, v * v;
       a += f * f.transpose();
-      b += f * m.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+      const double zs = m.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
+      b += f * zs;
+      highest = std::max(highest, zs);
       ++count;
     }
   }
@@ -58,7 +62,9 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
   // Gradient zero: [2d e; e 2f] [u v] = -[b c].
   du = (-k[1] * 2.0 * f + k[2] * e) / det;
   dv = (-k[2] * 2.0 * d + k[1] * e) / det;
-  z = k[0] + k[1] * du + k[2] * dv + d * du * du + e * du * dv + f * dv * dv;
+  // Never above the highest sample: a peak sharper than a paraboloid (a
+  // cone, a noiseless bump) would otherwise be overshot.
+  z = std::min(highest, k[0] + k[1] * du + k[2] * dv + d * du * du + e * du * dv + f * dv * dv);
   return std::isfinite(du) && std::isfinite(dv) && std::isfinite(z);
 }
 
@@ -154,9 +160,13 @@ GrainMeasure measure_grain(const surface::HeightMap& m, const Grains& gs, std::s
     }
   double width = 2.0 * std::sqrt(static_cast<double>(g.pixels) * dx * dy / 3.14159265358979323846);
   if (!reach_m.empty()) {
-    // A spherical cap through the apex and this contour: its base width.
+    // The sphere through the apex and this contour (radius R + r for a
+    // sphere imaged by a spherical tip, B.2): where it meets the substrate,
+    // or, when its centre stands above the substrate (R < r), its equator
+    // (the tip's shank then draws vertical walls: 2 (R + r)).
     const double rho = median_apex(reach_m);
-    width = 2.0 * std::sqrt(std::max(0.0, 2.0 * rho * rho - 0.5 * height * height));
+    const double rc = (rho * rho + 0.25 * height * height) / height;
+    width = rc <= height ? 2.0 * rc : 2.0 * std::sqrt(2.0 * rc * height - height * height);
   }
 
   const double row = std::clamp(apex.row, -0.5, static_cast<double>(m.yres) - 0.5);

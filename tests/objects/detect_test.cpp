@@ -70,6 +70,16 @@ TEST(DetectParticles, FindsKnownSpheresAtSubPixelCentresWithRadiusFromHeight) {
   }
 }
 
+TEST(DetectParticles, WidthOfASphereLargerThanTheTipIsTwiceTheirRadii) {
+  // R < r (B.2): the tip's shank draws vertical walls, W = 2 (r + R).
+  const std::vector<TrueParticle> ps = {{500e-9, 500e-9, 20e-9}};
+  const ImagedScan scan = image_spheres(256, 256, 256 * kPx, 256 * kPx, {}, ps, 5e-9, kNoise, 3);
+  const Detection d = detect_particles(scan.map, {}, "scan");
+  ASSERT_EQ(d.particles.size(), 1u);
+  EXPECT_NEAR(d.particles[0].radius, 20e-9, 0.03 * 20e-9);
+  EXPECT_NEAR(d.particles[0].width, dilated_width(20e-9, 5e-9), 0.08 * dilated_width(20e-9, 5e-9));
+}
+
 TEST(DetectParticles, SeparatesTwoTouchingSpheres) {
   // Touching on the substrate: centres 2r apart; their images merge into one grain above the threshold.
   const std::vector<TrueParticle> ps = {{500e-9, 500e-9, 10e-9}, {520e-9, 500e-9, 10e-9}};
