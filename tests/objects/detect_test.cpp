@@ -11,7 +11,8 @@
 #include "telenano/core/error.hpp"
 #include "telenano/objects/detect_bench.hpp"
 #include "telenano/objects/scene_file.hpp"
-#include "telenano/surface/sampling.hpp"
+#include "telenano/surface/load_surface.hpp"
+#include "telenano/surface/write_gsf.hpp"
 #include "temp_path.hpp"
 
 namespace telenano::objects {
@@ -150,13 +151,32 @@ TEST(DetectParticles, FilledSubstrateHasNoParticleLeftAndTheSceneRestoresThem) {
   for (const std::uint32_t p : d.fill_pixels) worst_in = std::max(worst_in, std::abs(substrate.data[p] - d.median));
   EXPECT_LT(worst_in, 1.5 * kNoise);
 
-  // The scene on the substrate: each sphere's top where the scan's apex is.
+  // The scene and the substrate as written and read back.
   const DetectedScene ds = detected_scene(d, substrate, "gold");
   ASSERT_EQ(ds.scene.spheres.size(), kThree.size());
   EXPECT_TRUE(ds.notes.empty());
-  for (const Sphere& s : ds.scene.spheres) {
-    const double scan_apex = surface::sample_bilinear(d.levelled, s.centre_S.x(), s.centre_S.y()).z;
-    EXPECT_NEAR(s.centre_S.z() + s.radius, scan_apex, 0.02 * 2 * s.radius + 3 * kNoise);
+  const auto scene_path = test::temp_path("restore.toml");
+  const auto substrate_path = test::temp_path("restore.gsf");
+  write_scene(scene_path, ds.scene);
+  surface::write_gsf_file(substrate_path, substrate);
+  const surface::HeightMap read = surface::load_surface(substrate_path.string()).channels.at(0);
+  const Scene scene = load_scene_on(scene_path, read);
+  std::filesystem::remove(scene_path);
+  std::filesystem::remove(substrate_path);
+  ASSERT_EQ(scene.spheres.size(), kThree.size());
+  // Re-imaged with the same tip (B.2: the tip's centre rides R + r about
+  // each sphere's centre), the scene on the substrate gives the scan back at
+  // the apexes.
+  for (const Sphere& s : scene.spheres) {
+    const auto col = static_cast<std::size_t>(s.centre_S.x() / read.dx());
+    const auto row = static_cast<std::size_t>(static_cast<double>(read.yres) - s.centre_S.y() / read.dy());
+    double image = read.at(row, col);
+    for (const Sphere& o : scene.spheres) {
+      const double ex = read.x_of_col(col) - o.centre_S.x(), ey = read.y_of_row(row) - o.centre_S.y();
+      const double reach = kTip + o.radius, d2 = ex * ex + ey * ey;
+      if (d2 <= reach * reach) image = std::max(image, o.centre_S.z() + std::sqrt(reach * reach - d2) - kTip);
+    }
+    EXPECT_NEAR(image, d.levelled.at(row, col), 0.02 * 2 * s.radius + 4 * kNoise) << s.radius;
   }
 }
 
