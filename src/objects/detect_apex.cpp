@@ -103,7 +103,7 @@ GrainMeasure measure_grain(const surface::HeightMap& m, const Grains& gs, std::s
   std::deque<std::size_t> queue;
   for (std::size_t r = g.row0; r <= g.row1; ++r)
     for (std::size_t c = g.col0; c <= g.col1; ++c)
-      if (gs.label[r * m.xres + c] == gi) {
+      if (gs.label_at(r, c, m.xres) == gi) {
         dist[(r - r0) * bw + (c - c0)] = 0;
         queue.push_back((r - r0) * bw + (c - c0));
       }
@@ -127,7 +127,7 @@ GrainMeasure measure_grain(const surface::HeightMap& m, const Grains& gs, std::s
       const std::uint16_t d = dist[i * bw + j];
       if (d == kFar) continue;
       const std::size_t p = (i + r0) * m.xres + (j + c0);
-      const std::int32_t l = gs.label[p];
+      const std::int32_t l = gs.label_at(i + r0, j + c0, m.xres);
       if (d <= margin && (l < 0 || l == gi)) out.fill.push_back(static_cast<std::uint32_t>(p));
       if (d > margin && l < 0 && m.data[p] <= level) ring.push_back(m.data[p]);
     }
@@ -143,7 +143,7 @@ GrainMeasure measure_grain(const surface::HeightMap& m, const Grains& gs, std::s
   for (std::size_t r = g.row0; r <= g.row1; ++r)
     for (std::size_t c = g.col0; c <= g.col1; ++c) {
       const std::size_t p = r * m.xres + c;
-      if (gs.label[p] != gi || m.data[p] < half) continue;
+      if (m.data[p] < half || gs.label_at(r, c, m.xres) != gi) continue;
       const double zp = m.data[p];
       const std::pair<int, int> steps[4] = {{-1, 0}, {1, 0}, {0, -1}, {0, 1}};
       for (const auto& [sr, sc] : steps) {

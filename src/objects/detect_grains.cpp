@@ -31,7 +31,7 @@ float mean3x3_grain(const surface::HeightMap& m, std::size_t r, std::size_t c) {
 
 struct FloodPixel {
   float s;          // smoothed height
-  std::uint32_t p;  // pixel index
+  std::uint32_t p;  // mask entry
 };
 
 struct RegionSet {
@@ -51,25 +51,30 @@ struct RegionSet {
 }  // namespace
 
 Grains find_grains(const surface::HeightMap& m, double level, double dynamic) {
-  const std::size_t n = m.xres * m.yres;
-  std::vector<FloodPixel> order;
+  Grains out;
+  out.row_start.assign(m.yres + 1, 0);
   for (std::size_t r = 0; r < m.yres; ++r) {
     const surface::Sample* row = m.data.data() + r * m.xres;
     for (std::size_t c = 0; c < m.xres; ++c)
-      if (row[c] > level) order.push_back({mean3x3_grain(m, r, c), static_cast<std::uint32_t>(r * m.xres + c)});
+      if (row[c] > level) out.mask.push_back(static_cast<std::uint32_t>(r * m.xres + c));
+    out.row_start[r + 1] = out.mask.size();
   }
+  const std::size_t count = out.mask.size();
+  std::vector<FloodPixel> order(count);
+  for (std::size_t e = 0; e < count; ++e) {
+    const std::uint32_t p = out.mask[e];
+    order[e] = {mean3x3_grain(m, p / m.xres, p % m.xres), static_cast<std::uint32_t>(e)};
+  }
+  // Highest first; equal heights by pixel index (the entries are in pixel order).
   std::sort(order.begin(), order.end(),
             [](const FloodPixel& a, const FloodPixel& b) { return a.s > b.s || (a.s == b.s && a.p < b.p); });
 
-  // rank[p]: p's position in `order` once flooded, -1 before (and outside the mask).
-  Grains out;
-  std::vector<std::int32_t>& rank = out.label;
-  rank.assign(n, -1);
-  std::vector<std::uint32_t> region_of(order.size());
+  // rank[e]: entry e's position in `order` once flooded, -1 before.
+  std::vector<std::int32_t> rank(count, -1);
+  std::vector<std::uint32_t> region_of(count);
   RegionSet set;
-  const auto w = static_cast<std::ptrdiff_t>(m.xres);
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::uint32_t p = order[k].p;
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t p = out.mask[order[k].p];
     const std::size_t r = p / m.xres, c = p % m.xres;
     std::uint32_t roots[8];
     int nroots = 0;
@@ -78,14 +83,17 @@ Grains find_grains(const surface::HeightMap& m, double level, double dynamic) {
       if ((dr < 0 && r == 0) || (dr > 0 && r + 1 == m.yres)) continue;
       for (int dc = -1; dc <= 1; ++dc) {
         if ((dr == 0 && dc == 0) || (dc < 0 && c == 0) || (dc > 0 && c + 1 == m.xres)) continue;
-        const std::int32_t q = rank[static_cast<std::size_t>(static_cast<std::ptrdiff_t>(p) + dr * w + dc)];
+        const std::ptrdiff_t e = out.entry(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(r) + dr),
+                                           static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + dc), m.xres);
+        if (e < 0) continue;
+        const std::int32_t q = rank[static_cast<std::size_t>(e)];
         if (q < 0) continue;
         if (best_rank < 0 || q < best_rank) best_rank = q;
         const std::uint32_t root = set.find(region_of[static_cast<std::size_t>(q)]);
         if (std::find(roots, roots + nroots, root) == roots + nroots) roots[nroots++] = root;
       }
     }
-    rank[p] = static_cast<std::int32_t>(k);
+    rank[order[k].p] = static_cast<std::int32_t>(k);
     if (nroots == 0) {
       const auto id = static_cast<std::uint32_t>(set.parent.size());
       set.parent.push_back(id);
@@ -108,7 +116,7 @@ Grains find_grains(const surface::HeightMap& m, double level, double dynamic) {
   // The surviving regions, large enough, numbered by their peak pixel.
   std::vector<std::int32_t> grain_of_root(set.parent.size(), -1);
   std::vector<std::size_t> area(set.parent.size(), 0);
-  for (std::size_t k = 0; k < order.size(); ++k) ++area[set.find(region_of[k])];
+  for (std::size_t k = 0; k < count; ++k) ++area[set.find(region_of[k])];
   std::vector<std::uint32_t> roots;
   for (std::uint32_t id = 0; id < set.parent.size(); ++id)
     if (set.parent[id] == id && area[id] >= kMinGrainPixels) roots.push_back(id);
@@ -122,10 +130,11 @@ Grains find_grains(const surface::HeightMap& m, double level, double dynamic) {
     g.row0 = m.yres;
     g.col0 = m.xres;
   }
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const std::uint32_t p = order[k].p;
+  out.label.assign(count, -1);
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::uint32_t e = order[k].p, p = out.mask[e];
     const std::int32_t gi = grain_of_root[set.find(region_of[k])];
-    rank[p] = gi;
+    out.label[e] = gi;
     if (gi < 0) continue;
     Grain& g = out.grains[static_cast<std::size_t>(gi)];
     const std::size_t r = p / m.xres, c = p % m.xres;

@@ -3,6 +3,7 @@
 // substrate and width.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -19,9 +20,28 @@ struct Grain {
   std::size_t row0 = 0, row1 = 0, col0 = 0, col1 = 0;  // bounding box, inclusive
 };
 
+// The grains and the pixels above the level (the mask), kept sparse: a
+// scan's grains cover a few per cent of it, and a per-pixel array of a
+// 4096^2 scan costs more to allocate than the whole search.
 struct Grains {
-  std::vector<Grain> grains;        // by peak pixel index
-  std::vector<std::int32_t> label;  // per pixel: index in grains, -1 outside every grain
+  std::vector<Grain> grains;           // by peak pixel index
+  std::vector<std::uint32_t> mask;     // pixel indices above the level, row-major
+  std::vector<std::size_t> row_start;  // row r's entries: [row_start[r], row_start[r + 1])
+  std::vector<std::int32_t> label;     // per mask entry: index in grains, -1 for none
+
+  // The mask entry of pixel (r, c), -1 when it is not above the level.
+  std::ptrdiff_t entry(std::size_t r, std::size_t c, std::size_t xres) const noexcept {
+    const auto first = mask.begin() + static_cast<std::ptrdiff_t>(row_start[r]);
+    const auto last = mask.begin() + static_cast<std::ptrdiff_t>(row_start[r + 1]);
+    const auto p = static_cast<std::uint32_t>(r * xres + c);
+    const auto it = std::lower_bound(first, last, p);
+    return it != last && *it == p ? it - mask.begin() : -1;
+  }
+  // The grain of pixel (r, c), -1 for none.
+  std::int32_t label_at(std::size_t r, std::size_t c, std::size_t xres) const noexcept {
+    const std::ptrdiff_t e = entry(r, c, xres);
+    return e < 0 ? -1 : label[static_cast<std::size_t>(e)];
+  }
 };
 
 // The grains of `m`: the connected pixels above `level` (8-neighbours),
