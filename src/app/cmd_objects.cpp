@@ -36,10 +36,13 @@ struct DetectCliOptions {
 
 void print_detection_table(const DetectCliOptions& o, const objects::Detection& d) {
   const auto& ps = d.particles;
+  std::string why = "given";
+  if (!o.min_height_given)
+    why = d.min_height > objects::kAutoMinHeightSigmas * d.noise_sigma * (1.0 + 1e-9)
+              ? "1 % of the height range: the scan has next to no noise"
+              : fmt::format("{:g} x sigma", objects::kAutoMinHeightSigmas);
   std::cout << fmt::format("{}: {} particle(s); levelling {}, min height {:.3g} nm ({}), noise sigma {:.3g} nm\n",
-                           o.scan, ps.size(), o.level, d.min_height * 1e9,
-                           o.min_height_given ? "given" : fmt::format("{:g} x sigma", objects::kAutoMinHeightSigmas),
-                           d.noise_sigma * 1e9);
+                           o.scan, ps.size(), o.level, d.min_height * 1e9, why, d.noise_sigma * 1e9);
   if (!ps.empty())
     std::cout << fmt::format("{:>5} {:>11} {:>11} {:>12} {:>12} {:>12} {:>11}\n", "id", "x [nm]", "y [nm]",
                              "radius [nm]", "height [nm]", "base z [nm]", "width [nm]");
