@@ -37,7 +37,7 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
   Eigen::Matrix<double, 6, 6> a = Eigen::Matrix<double, 6, 6>::Zero();
   Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
   int count = 0;
-  double highest = -std::numeric_limits<double>::infinity();
+  double highest = -std::numeric_limits<double>::infinity(), hu = 0.0, hv = 0.0;
   for (int i = -half; i <= half; ++i) {
     const auto r = static_cast<std::ptrdiff_t>(row) + i;
     if (r < 0 || r >= static_cast<std::ptrdiff_t>(m.yres)) continue;
@@ -50,7 +50,11 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
       a += f * f.transpose();
       const double zs = m.at(static_cast<std::size_t>(r), static_cast<std::size_t>(c));
       b += f * zs;
-      highest = std::max(highest, zs);
+      if (zs > highest) {
+        highest = zs;
+        hu = u;
+        hv = v;
+      }
       ++count;
     }
   }
@@ -62,9 +66,24 @@ bool fit_once_apex(const surface::HeightMap& m, std::size_t row, std::size_t col
   // Gradient zero: [2d e; e 2f] [u v] = -[b c].
   du = (-k[1] * 2.0 * f + k[2] * e) / det;
   dv = (-k[2] * 2.0 * d + k[1] * e) / det;
-  // Never above the highest sample: a peak sharper than a paraboloid (a
-  // cone, a noiseless bump) would otherwise be overshot.
-  z = std::min(highest, k[0] + k[1] * du + k[2] * dv + d * du * du + e * du * dv + f * dv * dv);
+  // Above the highest sample by at most half its drop to the mean of its 8
+  // neighbours: a paraboloid's vertex, within 0.71 px of that sample, rises
+  // at most a third of that drop above it; a peak that is no paraboloid (a
+  // plateau, a step) would otherwise be overshot.
+  z = k[0] + k[1] * du + k[2] * dv + d * du * du + e * du * dv + f * dv * dv;
+  const auto hr = static_cast<std::ptrdiff_t>(row) + static_cast<std::ptrdiff_t>(hv);
+  const auto hc = static_cast<std::ptrdiff_t>(col) + static_cast<std::ptrdiff_t>(hu);
+  double around = 0.0;
+  int n_around = 0;
+  for (std::ptrdiff_t i = hr - 1; i <= hr + 1; ++i)
+    for (std::ptrdiff_t j = hc - 1; j <= hc + 1; ++j) {
+      if ((i == hr && j == hc) || i < 0 || j < 0 || i >= static_cast<std::ptrdiff_t>(m.yres) ||
+          j >= static_cast<std::ptrdiff_t>(m.xres))
+        continue;
+      around += m.at(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+      ++n_around;
+    }
+  if (n_around > 0) z = std::min(z, highest + 0.5 * std::max(0.0, highest - around / n_around));
   return std::isfinite(du) && std::isfinite(dv) && std::isfinite(z);
 }
 

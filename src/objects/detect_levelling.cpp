@@ -20,50 +20,92 @@ double median_in_place_lv(std::vector<double>& v) {
   return *mid;
 }
 
-// Least-squares plane z = a + bx u + by v through the samples at most
-// `ceiling`, in pixel coordinates u = column, v = row; subtracted from every
-// sample.
-void level_plane_below(surface::HeightMap& m, double ceiling) {
+// A plane z = a + bu u + bv v in pixel coordinates (u column, v row).
+struct PixelPlaneLv {
+  double a = 0.0, bu = 0.0, bv = 0.0;
+  double at(double u, double v) const noexcept { return a + bu * u + bv * v; }
+};
+
+// A regular subsample of at most about `samples`: every k-th row and column
+// from k / 2.
+std::size_t subsample_step_lv(const surface::HeightMap& m, std::size_t samples) {
+  std::size_t k = 1;
+  while ((m.xres / k) * (m.yres / k) > samples) ++k;
+  return k;
+}
+
+// The plane of the samples of the subsample, less `removed`, that are no
+// higher than median + kMaskSigmas sigma (least squares), and that sigma;
+// false when too few.
+// `z` and `sorted` are scratch space, kept from one pass to the next (fresh
+// pages cost more than the fit).
+bool fit_plane_below(const surface::HeightMap& m, std::size_t k, const PixelPlaneLv& removed, PixelPlaneLv& out,
+                     double& sigma, std::vector<double>& z, std::vector<double>& sorted) {
+  z.clear();
+  for (std::size_t r = k / 2; r < m.yres; r += k)
+    for (std::size_t c = k / 2; c < m.xres; c += k)
+      z.push_back(m.at(r, c) - removed.at(static_cast<double>(c), static_cast<double>(r)));
+  sorted.assign(z.begin(), z.end());
+  const double median = median_in_place_lv(sorted);
+  for (double& v : sorted) v = std::abs(v - median);
+  sigma = 1.4826 * median_in_place_lv(sorted);
+  const double ceiling = median + kMaskSigmas * sigma;
   double n = 0, su = 0, sv = 0, sz = 0, suu = 0, svv = 0, suv = 0, suz = 0, svz = 0;
-  for (std::size_t r = 0; r < m.yres; ++r) {
-    const double v = static_cast<double>(r);
-    double rn = 0, ru = 0, rz = 0, ruu = 0, ruz = 0;
-    const surface::Sample* row = m.data.data() + r * m.xres;
-    for (std::size_t c = 0; c < m.xres; ++c) {
-      const double z = row[c];
-      if (!(z <= ceiling)) continue;
-      const double u = static_cast<double>(c);
-      rn += 1;
-      ru += u;
-      rz += z;
-      ruu += u * u;
-      ruz += u * z;
+  std::size_t i = 0;
+  for (std::size_t r = k / 2; r < m.yres; r += k)
+    for (std::size_t c = k / 2; c < m.xres; c += k, ++i) {
+      if (!(z[i] <= ceiling)) continue;
+      const double u = static_cast<double>(c), v = static_cast<double>(r);
+      n += 1;
+      su += u;
+      sv += v;
+      sz += z[i];
+      suu += u * u;
+      svv += v * v;
+      suv += u * v;
+      suz += u * z[i];
+      svz += v * z[i];
     }
-    n += rn;
-    su += ru;
-    sz += rz;
-    suu += ruu;
-    suz += ruz;
-    sv += rn * v;
-    svv += rn * v * v;
-    suv += ru * v;
-    svz += rz * v;
-  }
-  if (n < 3) return;
+  if (n < 3) return false;
   // Normal equations around the means.
   const double mu = su / n, mv = sv / n, mz = sz / n;
   const double cuu = suu / n - mu * mu, cvv = svv / n - mv * mv, cuv = suv / n - mu * mv;
   const double cuz = suz / n - mu * mz, cvz = svz / n - mv * mz;
   const double det = cuu * cvv - cuv * cuv;
-  if (!(std::abs(det) > 1e-12 * std::max(1.0, cuu * cvv))) return;
-  const double bu = (cuz * cvv - cvz * cuv) / det;
-  const double bv = (cvz * cuu - cuz * cuv) / det;
-  const double a = mz - bu * mu - bv * mv;
+  if (!(std::abs(det) > 1e-12 * std::max(1.0, cuu * cvv))) return false;
+  out.bu = (cuz * cvv - cvz * cuv) / det;
+  out.bv = (cvz * cuu - cuz * cuv) / det;
+  out.a = mz - out.bu * mu - out.bv * mv;
+  return true;
+}
+
+// The plane of the substrate without the particles, fitted again on a
+// subsample of about 2^18 samples (its plane is known to about sigma / 500)
+// until it moves by less than a hundredth of the noise across the scan (at
+// most 6 passes), then subtracted from every sample. Each pass
+// drops the samples above median + kMaskSigmas sigma of the previous one,
+// so that a tilt left by the particles does not cut off one side of the
+// substrate.
+void level_plane_below(surface::HeightMap& m) {
+  const std::size_t k = subsample_step_lv(m, std::size_t{1} << 18);
+  PixelPlaneLv total;
+  std::vector<double> z, sorted;
+  for (int pass = 0; pass < 6; ++pass) {
+    PixelPlaneLv step;
+    double sigma = 0.0;
+    if (!fit_plane_below(m, k, total, step, sigma, z, sorted)) break;
+    total.a += step.a;
+    total.bu += step.bu;
+    total.bv += step.bv;
+    const double span =
+        std::abs(step.bu) * static_cast<double>(m.xres) + std::abs(step.bv) * static_cast<double>(m.yres);
+    if (span <= 1e-2 * sigma) break;
+  }
   for (std::size_t r = 0; r < m.yres; ++r) {
-    const double base = a + bv * static_cast<double>(r);
+    const double base = total.a + total.bv * static_cast<double>(r);
     surface::Sample* row = m.data.data() + r * m.xres;
     for (std::size_t c = 0; c < m.xres; ++c)
-      row[c] = static_cast<surface::Sample>(row[c] - (base + bu * static_cast<double>(c)));
+      row[c] = static_cast<surface::Sample>(row[c] - (base + total.bu * static_cast<double>(c)));
   }
 }
 
@@ -104,8 +146,7 @@ std::string_view detect_levelling_name(DetectLevelling how) noexcept {
 RobustLevel robust_level(const surface::HeightMap& m) {
   if (m.data.empty()) return {};
   // Every k-th row and column: at most about 2^20 samples.
-  std::size_t k = 1;
-  while ((m.xres / k) * (m.yres / k) > (std::size_t{1} << 20)) ++k;
+  const std::size_t k = subsample_step_lv(m, std::size_t{1} << 20);
   std::vector<double> v;
   v.reserve((m.xres / k + 1) * (m.yres / k + 1));
   for (std::size_t r = k / 2; r < m.yres; r += k)
@@ -124,12 +165,11 @@ void level_for_detection(surface::HeightMap& m, DetectLevelling how) {
   } else {
     surface::flatten_lines(m, surface::LineMethod::kMedian);
   }
-  const RobustLevel first = robust_level(m);
-  const double ceiling = first.median + kMaskSigmas * first.sigma;
   if (how == DetectLevelling::kPlane) {
-    level_plane_below(m, ceiling);
+    level_plane_below(m);
   } else {
-    level_rows_below(m, ceiling);
+    const RobustLevel first = robust_level(m);
+    level_rows_below(m, first.median + kMaskSigmas * first.sigma);
   }
 }
 

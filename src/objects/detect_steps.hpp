@@ -68,7 +68,8 @@ GrainMeasure measure_grain(const surface::HeightMap& m, const Grains& g, std::si
 // The fitted apex around pixel (row, col): sub-pixel row, column and
 // height. Least-squares quadratic over the (2 half + 1)^2 neighbourhood
 // (clipped to the map), recentred once when the vertex falls more than a
-// pixel away, never above the highest sample of the window; the pixel
+// pixel away, never more above the window's highest sample than half its
+// drop to its 8 neighbours' mean (a plateau is not overshot); the pixel
 // itself when the fit has no maximum there.
 struct Apex {
   double row = 0.0, col = 0.0, z = 0.0;

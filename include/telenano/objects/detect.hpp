@@ -38,9 +38,10 @@ struct RobustLevel {
 };
 RobustLevel robust_level(const surface::HeightMap& map);
 
-// Levels `map` in place: the plane or the row medians, then once more from
-// the samples no higher than median + kMaskSigmas sigma (the particles left
-// out, so that they neither tilt the plane nor lift their rows).
+// Levels `map` in place: the plane or the row medians, then again from the
+// samples no higher than median + kMaskSigmas sigma (the particles left out,
+// so that they neither tilt the plane nor lift their rows): the rows once,
+// the plane on a subsample of about 2^18 samples until it no longer moves.
 void level_for_detection(surface::HeightMap& map, DetectLevelling how);
 
 // The automatic --min-height: kAutoMinHeightSigmas robust sigmas of the
