@@ -38,8 +38,9 @@ Detection detect_particles(surface::HeightMap map, const DetectOptions& o, std::
     out.levelled = std::move(map);
     return out;
   }
-  const double step = std::min(kMaskSigmas * level.sigma, 0.5 * out.min_height);
-  out.mask_level = level.median + (step > 0.0 ? step : 0.5 * out.min_height);
+  // At least a hundredth of the min height: a scan without noise (float
+  // rounding for a sigma) would otherwise put half its substrate in grains.
+  out.mask_level = level.median + std::clamp(kMaskSigmas * level.sigma, 0.01 * out.min_height, 0.5 * out.min_height);
   const double dynamic = std::max(kSplitSigmas * level.sigma, 1e-3 * out.min_height);
   const detail::Grains grains = detail::find_grains(map, out.mask_level, dynamic);
   out.grains = grains.grains.size();

@@ -49,7 +49,7 @@ void level_for_detection(surface::HeightMap& map, DetectLevelling how);
 // scan without noise).
 inline constexpr double kAutoMinHeightSigmas = 6.0;
 // Grains are the connected pixels above median + min(kMaskSigmas sigma,
-// min_height / 2).
+// min_height / 2), at least median + min_height / 100.
 inline constexpr double kMaskSigmas = 3.0;
 // Touching grains stay apart when the dip between their apexes (on the
 // 3 x 3 binomial mean) is deeper than kSplitSigmas sigma: the watershed's
