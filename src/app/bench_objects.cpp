@@ -1,9 +1,14 @@
-// `telenano bench objects [--json]`: the objects module's speed figures.
+// `telenano bench objects [--json]`: the objects' speed figures.
 // detect_ms_4096: median wall time of detect_particles on a generated
 // 4096^2 scan of about 1000 particles with noise (objects/detect_bench.hpp);
 // goal <= 1000 ms. Baseline of the same run: level_ms_4096, the plane
-// levelling alone on the same scan. Each part below adds its figures; a new
-// part adds keys without touching the others.
+// levelling alone on the same scan.
+// step_ns_0, step_ns_100, step_ns_10000: one simulated-AFM substep while the
+// tip pushes a 25 nm gold sphere (slave/object_push_bench.hpp) among 0, 100
+// and 10,000 other spheres spread over the scan ("0": the pushed sphere
+// alone, the baseline). Goal: step_ns_10000 <= 2 x step_ns_0 in the same run
+// (the grid keeps the object query local).
+// Each part below adds its figures; a new part adds keys without touching the others.
 #include <functional>
 #include <iostream>
 #include <string>
@@ -15,6 +20,7 @@
 #include "command.hpp"
 #include "telenano/objects/detect.hpp"
 #include "telenano/objects/detect_bench.hpp"
+#include "telenano/slave/object_push_bench.hpp"
 #include "telenano/surface/processing.hpp"
 
 namespace telenano::app {
@@ -49,9 +55,23 @@ void detect_figures(std::vector<ObjectsFigure>& out) {
   out.push_back({"level_ms_4096", level_s * 1e3, "ms  baseline: plane levelling alone, same scan"});
 }
 
+// Median time of one substep [ns] over 9 batches of 50,000 substeps (0.1 um
+// of push each, 0.9 um in all).
+double push_substep_ns(std::size_t others) {
+  slave::ObjectPushBench bench(others);
+  return median_ns_per_call([&](std::size_t) { do_not_optimize(bench.substep()); }, 50000, 9);
+}
+
+void push_figures(std::vector<ObjectsFigure>& out) {
+  out.push_back({"step_ns_0", push_substep_ns(0), "ns  one substep pushing a 25 nm sphere, alone (baseline)"});
+  out.push_back({"step_ns_100", push_substep_ns(100), "ns  ... among 100 other spheres"});
+  out.push_back(
+      {"step_ns_10000", push_substep_ns(10000), "ns  ... among 10,000 other spheres (goal <= 2 x step_ns_0)"});
+}
+
 // The parts of the bench, in order.
 const std::vector<std::function<void(std::vector<ObjectsFigure>&)>>& objects_bench_parts() {
-  static const std::vector<std::function<void(std::vector<ObjectsFigure>&)>> parts = {detect_figures};
+  static const std::vector<std::function<void(std::vector<ObjectsFigure>&)>> parts = {detect_figures, push_figures};
   return parts;
 }
 
@@ -64,12 +84,13 @@ void run_objects_bench(bool json) {
     print_json(doc);
     return;
   }
-  std::cout << "objects: particle detection\n";
+  std::cout << "objects: particle detection and pushing\n";
   for (const auto& f : figures) std::cout << fmt::format("  {:<16} {:10.1f} {}\n", f.key, f.value, f.what);
 }
 
-const RegisterBench kObjectsBench("objects", "Particle detection on a generated 4096^2 scan of ~1000 particles",
-                                  "detect_ms_4096, level_ms_4096", run_objects_bench);
+const RegisterBench kObjectsBench(
+    "objects", "Particle detection on a 4096^2 scan; a substep pushing a sphere among 0, 100, 10,000 objects",
+    "detect_ms_4096, level_ms_4096, step_ns_0, step_ns_100, step_ns_10000", run_objects_bench);
 
 }  // namespace
 }  // namespace telenano::app

@@ -13,21 +13,17 @@ namespace {
 // translates (A.3, bent) rather than turning about a pivot (A.2) [-].
 constexpr double kCentralPushFraction = 0.05;
 
-// Fraction of the linear estimate an object moves in one push [-]. The
-// adhesive contact's force law is far stiffer than its slope near jump-in
-// and pull-off, so the whole linear step overshoots into the opposite load
-// and the object chatters between push and pull; half of it approaches the
-// threshold geometrically over the substeps instead.
-constexpr double kSlipRelaxation = 0.5;
-
 // How far the pushed point moves so that the lateral load falls from `load`
 // to `target` [m]: the normal load falls by load_stiffness per metre along
 // the contact normal, its lateral part by load_stiffness n_xy^2 per metre of
-// lateral motion (kSlipRelaxation of that). At most max_step, never negative.
+// lateral motion. At most max_step, never negative. (The slave does not
+// use this estimate: near jump-in and pull-off the adhesive law is far
+// stiffer than its slope, so it solves the contact for the travel itself and
+// calls push_by.)
 double slip_distance(double load, double target, const Vec3& normal, double load_stiffness, double max_step) noexcept {
   const double k_lat = load_stiffness * (normal.x() * normal.x() + normal.y() * normal.y());
   if (!(k_lat > 0.0) || !std::isfinite(k_lat)) return max_step;
-  return std::clamp(kSlipRelaxation * (load - target) / k_lat, 0.0, max_step);
+  return std::clamp((load - target) / k_lat, 0.0, max_step);
 }
 
 Vec3 unit_or(const Vec3& v, const Vec3& fallback) noexcept {

@@ -1,6 +1,7 @@
 // SimulatedAfm's objects: the tip-object contact solved in each substep
 // beside the tip-surface one, and the push it gives the object
 // (docs/slave.md, "Objects").
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -100,18 +101,25 @@ void SimulatedAfm::solve_object_contact(double h) noexcept {
 }
 
 // The contact force f(g) of the attached pair equals `target` [N] at the
-// gap returned [m], found by bisection on the attached branch, where f falls
-// as the gap opens; NaN when the branch does not reach it.
-double SimulatedAfm::attached_gap_for(const AdhesiveContact& contact, double target) const noexcept {
+// gap returned [m], on the attached branch, where f falls as the gap opens:
+// Newton from `start` (the contact's gap now, a few picometres away) with
+// the law's own slope, kept inside a bracket that bisects when a step leaves
+// it; NaN when the branch does not reach the target.
+double SimulatedAfm::attached_gap_for(const AdhesiveContact& contact, double target, double start) const noexcept {
   double lo = -0.5 * p_.interaction.contact.radius;  // deep in: repulsive
   double hi = contact.md().jump_off_separation();    // the branch's end: most attractive
-  const double f_lo = contact.force_at(lo, true, false).f, f_hi = contact.force_at(hi, true, false).f;
-  if (!(target <= f_lo && target >= f_hi)) return std::numeric_limits<double>::quiet_NaN();
-  for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (contact.force_at(mid, true, false).f > target ? lo : hi) = mid;
+  if (!(target <= contact.force_at(lo, true, false).f && target >= contact.force_at(hi, true, false).f))
+    return std::numeric_limits<double>::quiet_NaN();
+  double g = std::clamp(start, lo, hi);
+  for (int i = 0; i < 40; ++i) {
+    const ForceAt fa = contact.force_at(g, true, false);
+    const double r = fa.f - target;
+    if (std::abs(r) <= 1e-6 * std::abs(target) + 1e-15) break;
+    (r > 0.0 ? lo : hi) = g;
+    const double newton = fa.slope < 0.0 ? g - r / fa.slope : std::numeric_limits<double>::quiet_NaN();
+    g = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
   }
-  return 0.5 * (lo + hi);
+  return g;
 }
 
 // The object under the tip's push: past its static threshold it moves just
@@ -137,7 +145,7 @@ void SimulatedAfm::push_object(const objects::ObjectContact& c, double h) noexce
   // side (push or pull) the load is on.
   const double target = std::copysign(world_->parameters().kinetic_fraction * assessed.threshold / s, fn);
   const AdhesiveContact& contact = object_models_[object_.model].contact;
-  const double g_target = attached_gap_for(contact, target);
+  const double g_target = attached_gap_for(contact, target, object_.contact.gap);
   if (!std::isfinite(g_target)) {
     world_->push(c.object, on_object, centre, h, object_.load_stiffness);
     return;

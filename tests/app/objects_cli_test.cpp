@@ -122,13 +122,14 @@ TEST(ObjectsCli, AChannelInDegreesIsRefused) {
   EXPECT_EQ(ok.exit_code, 0) << ok.err;
 }
 
-TEST(ObjectsCli, BenchPrintsTheDetectFigureAndItsBaseline) {
+TEST(ObjectsCli, BenchPrintsTheDetectAndPushFiguresWithTheirBaselines) {
   const CliResult r = run_cli(TELENANO_EXE, {"bench", "objects", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(doc.contains("detect_ms_4096")) << r.out;
-  ASSERT_TRUE(doc.contains("level_ms_4096")) << r.out;
-  EXPECT_GT(doc["detect_ms_4096"].get<double>(), doc["level_ms_4096"].get<double>());
+  for (const char* key : {"detect_ms_4096", "level_ms_4096", "step_ns_0", "step_ns_100", "step_ns_10000"}) {
+    ASSERT_TRUE(doc.contains(key)) << key << " in " << r.out;
+    EXPECT_GT(doc[key].get<double>(), 0.0) << key;  // a time, not a speed goal: those are the bench's
+  }
 }
 
 }  // namespace
