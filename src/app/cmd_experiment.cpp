@@ -70,7 +70,7 @@ experiment::FrameTimer graphics_frame_timer(const experiment::ExperimentConfig& 
 
 void run_experiment(const ExperimentOptions& o) {
   // The pushing experiments start from their own defaults (configs/push-particle.toml).
-  const bool pushing = o.name == "push-particle" || o.name == "push-rod";
+  const bool pushing = o.name == "push-particle";
   const experiment::ExperimentConfig base = pushing ? experiment::push_config() : experiment::paper_config();
   const experiment::ExperimentConfig cfg = o.config.empty() ? base : experiment::load_config(o.config, base);
   const std::filesystem::path out = o.out;
@@ -142,8 +142,7 @@ void run_experiment(const ExperimentOptions& o) {
     }
     doc = {{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}};
   } else {
-    throw InvalidParameter("NAME", o.name,
-                           "must be touch-z, touch-xy, deform-sequence, loop-times, push-particle or push-rod");
+    throw InvalidParameter("NAME", o.name, "must be touch-z, touch-xy, deform-sequence, loop-times or push-particle");
   }
   doc["out"] = out.string();
   if (o.json) {
@@ -168,11 +167,11 @@ const RegisterCommand kExperiment("experiment", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand(
       "experiment",
       "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times) and push nano-objects "
-      "(push-particle, push-rod)");
+      "(push-particle)");
   auto o = std::make_shared<ExperimentOptions>();
   cmd->add_option("NAME", o->name,
                   "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10), loop-times (Table 1), "
-                  "push-particle or push-rod")
+                  "or push-particle")
       ->required();
   cmd->add_option("--config", o->config, "TOML configuration (default: the paper's values, configs/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder")->required();

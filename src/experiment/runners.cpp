@@ -5,6 +5,7 @@
 
 #include "telenano/experiment/config.hpp"
 #include "telenano/experiment/deform_sequence.hpp"
+#include "telenano/experiment/push_particle.hpp"
 #include "telenano/experiment/touch.hpp"
 
 namespace telenano::experiment {
@@ -13,6 +14,10 @@ namespace {
 namespace fs = std::filesystem;
 
 ExperimentConfig config_from(const fs::path& file) { return file.empty() ? paper_config() : load_config(file); }
+// The pushing experiments' configurations start from push_config().
+ExperimentConfig push_config_from(const fs::path& file) {
+  return file.empty() ? push_config() : load_config(file, push_config());
+}
 
 // What run_recorded and the figures of both touches write.
 void touch_files(RunOutcome& o, const fs::path& out, const runtime::StackConfig& stack) {
@@ -71,12 +76,31 @@ RunOutcome deform_sequence(const fs::path& config, const fs::path& out, const st
   return o;
 }
 
+RunOutcome push_particle(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
+                         const std::atomic<bool>& /*cancel*/) {
+  const PushParticleResult r = run_push_particle(push_config_from(config), out, progress);
+  RunOutcome o;
+  o.summary = {{"break-away load", r.critical_force_N, "N"},
+               {"predicted break-away", r.predicted_critical_force_N, "N"},
+               {"sensed at break-away", r.sensed_critical_force_N, "N"},
+               {"sphere moved", r.distance_m, "m"},
+               {"of a push of", r.push_distance_m, "m"},
+               {"off the line", r.lateral_deviation_m, "m"}};
+  o.files = {out / "trace.csv",  out / "summary.json", out / "force.png",
+             out / "before.png", out / "after.png",    out / "session.tnrec"};
+  o.figure = out / "force.png";
+  o.session = out / "session.tnrec";
+  o.stack = r.stack;
+  return o;
+}
+
 }  // namespace
 
 std::vector<Runner> runners() {
   return {{"touch-z", "Fig. 8: approach, contact, pull-off along z", touch_z},
           {"touch-xy", "Fig. 9: the tip pushed into a feature's flank along x", touch_xy},
-          {"deform-sequence", "Fig. 10: four frames of a dent in polystyrene", deform_sequence}};
+          {"deform-sequence", "Fig. 10: four frames of a dent in polystyrene", deform_sequence},
+          {"push-particle", "a 50 nm gold sphere pushed 300 nm: break-away against the statics", push_particle}};
 }
 
 }  // namespace telenano::experiment

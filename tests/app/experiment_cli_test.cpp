@@ -1,12 +1,12 @@
 // `telenano experiment` through the real executable (the experiments' physics
 // is tested in tests/experiment; here the command, its outputs and errors).
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
@@ -21,11 +21,33 @@ TEST(ExperimentCli, TouchZWritesItsFilesFromAConfig) {
   std::ofstream(cfg) << "[surface]\nspec = \"synthetic:tips,xres=96,yres=96\"\n"
                         "[master]\napproach_time = 0.8\nhold_time = 0.1\nretract_time = 0.8\n";
   const auto out = temp_path("z");
-  const auto r = run_cli(TELENANO_EXE, {"experiment", "touch-z", "--config", cfg.string(), "--out", out.string(), "--json"});
+  const auto r =
+      run_cli(TELENANO_EXE, {"experiment", "touch-z", "--config", cfg.string(), "--out", out.string(), "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_NEAR(j["pull_off_N"].get<double>(), -80e-9, 12e-9);
   for (const char* f : {"trace.csv", "summary.json", "force.png", "session.tnrec"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  std::filesystem::remove_all(out);
+  std::filesystem::remove(cfg);
+}
+
+TEST(ExperimentCli, PushParticlePrintsTheNamedKeysAndWritesItsFiles) {
+  const auto cfg = temp_path("push.toml");
+  std::ofstream(cfg) << "[push_particle]\npush = 60e-9\n";  // a shorter push than the default 300 nm
+  const auto out = temp_path("push");
+  const auto r =
+      run_cli(TELENANO_EXE, {"experiment", "push-particle", "--config", cfg.string(), "--out", out.string(), "--json"});
+  if (r.exit_code == 2 && r.err.find("EGL") != std::string::npos) GTEST_SKIP() << "no headless GL: " << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* k : {"critical_force_N", "predicted_critical_force_N", "mode", "push_distance_m", "distance_m",
+                        "lateral_deviation_m"})
+    EXPECT_TRUE(j.contains(k)) << k << " in " << r.out;
+  EXPECT_EQ(j["push_distance_m"].get<double>(), 60e-9);
+  EXPECT_NEAR(j["critical_force_N"].get<double>(), j["predicted_critical_force_N"].get<double>(),
+              0.1 * j["predicted_critical_force_N"].get<double>());
+  for (const char* f : {"trace.csv", "summary.json", "force.png", "before.png", "after.png", "session.tnrec"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   std::filesystem::remove_all(out);
   std::filesystem::remove(cfg);

@@ -46,10 +46,11 @@ const Runner& runner(const std::string& name) {
 
 TEST(Runners, OffersTheTouchesAndTheDeformSequence) {
   const std::vector<Runner> list = runners();
-  ASSERT_EQ(list.size(), 3u);
+  ASSERT_EQ(list.size(), 4u);
   EXPECT_EQ(list[0].name, "touch-z");
   EXPECT_EQ(list[1].name, "touch-xy");
   EXPECT_EQ(list[2].name, "deform-sequence");
+  EXPECT_EQ(list[3].name, "push-particle");
   for (const auto& e : list) EXPECT_TRUE(static_cast<bool>(e.run)) << e.name;
 }
 
