@@ -19,6 +19,7 @@
 #include "telenano/experiment/deform_sequence.hpp"
 #include "telenano/experiment/loop_times.hpp"
 #include "telenano/experiment/push_particle.hpp"
+#include "telenano/experiment/push_rod.hpp"
 #include "telenano/experiment/touch.hpp"
 #if defined(TELENANO_HAVE_VIEWER)
 #include "telenano/viewer/headless_context.hpp"
@@ -70,8 +71,10 @@ experiment::FrameTimer graphics_frame_timer(const experiment::ExperimentConfig& 
 
 void run_experiment(const ExperimentOptions& o) {
   // The pushing experiments start from their own defaults (configs/push-particle.toml).
-  const bool pushing = o.name == "push-particle";
-  const experiment::ExperimentConfig base = pushing ? experiment::push_config() : experiment::paper_config();
+  const bool pushing = o.name == "push-particle" || o.name == "push-rod";
+  const experiment::ExperimentConfig base = o.name == "push-rod" ? experiment::push_rod_config()
+                                            : pushing            ? experiment::push_config()
+                                                                 : experiment::paper_config();
   const experiment::ExperimentConfig cfg = o.config.empty() ? base : experiment::load_config(o.config, base);
   const std::filesystem::path out = o.out;
   nlohmann::json doc;
@@ -114,6 +117,23 @@ void run_experiment(const ExperimentOptions& o) {
           "{:.2f} nm off the line\n",
           1e9 * r.critical_force_N, 1e9 * r.predicted_critical_force_N, r.predicted_mode, r.mode, 1e9 * r.distance_m,
           1e9 * r.push_distance_m, 1e9 * r.lateral_deviation_m);
+  } else if (o.name == "push-rod") {
+    const auto r = experiment::run_push_rod(cfg, out, progress_bar(o.name));
+    doc = {{"rotation_deg", r.rotation_deg},
+           {"max_bending_strain", r.max_bending_strain},
+           {"broken", r.broken},
+           {"pieces", r.pieces},
+           {"predicted_rotation_load_N", r.predicted_rotation_load_N},
+           {"predicted_end_strain", r.predicted_end_strain},
+           {"predicted_middle_strain", r.predicted_middle_strain},
+           {"breaking_strain", r.breaking_strain}};
+    if (!o.json)
+      std::cout << fmt::format(
+          "push-rod: the end push turned it {:.1f} deg (predicted threshold {:.1f} nN, strain {:.2f} %); the middle "
+          "push bent it to {:.2f} % (predicted {:.2f} % at its threshold, breaks at {:.2f} %): {}, {} piece(s)\n",
+          r.rotation_deg, 1e9 * r.predicted_rotation_load_N, 100.0 * r.predicted_end_strain,
+          100.0 * r.max_bending_strain, 100.0 * r.predicted_middle_strain, 100.0 * r.breaking_strain,
+          r.broken ? "broken" : "whole", r.pieces);
   } else if (o.name == "deform-sequence") {
     const auto r = experiment::run_deform_sequence(cfg, {}, out, true, progress_bar(o.name));
     nlohmann::json frames = nlohmann::json::array();
@@ -142,7 +162,8 @@ void run_experiment(const ExperimentOptions& o) {
     }
     doc = {{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}};
   } else {
-    throw InvalidParameter("NAME", o.name, "must be touch-z, touch-xy, deform-sequence, loop-times or push-particle");
+    throw InvalidParameter("NAME", o.name,
+                           "must be touch-z, touch-xy, deform-sequence, loop-times, push-particle or push-rod");
   }
   doc["out"] = out.string();
   if (o.json) {
@@ -152,6 +173,11 @@ void run_experiment(const ExperimentOptions& o) {
       std::cout << fmt::format("wrote the four frames and {}/contact_sheet.png\n", out.string());
     } else if (o.name == "loop-times") {
       std::cout << fmt::format("wrote {0}/table.md, {0}/summary.json\n", out.string());
+    } else if (o.name == "push-rod") {
+      std::cout << fmt::format(
+          "wrote {0}/summary.json and, for the end and the middle push, {0}/end_trace.csv, {0}/end_before.png, "
+          "{0}/end_after.png, {0}/middle_trace.csv, {0}/middle_before.png, {0}/middle_after.png\n",
+          out.string());
     } else if (o.name == "push-particle") {
       std::cout << fmt::format(
           "wrote {0}/trace.csv, {0}/summary.json, {0}/force.png, {0}/before.png, {0}/after.png, {0}/session.tnrec\n",
@@ -167,11 +193,11 @@ const RegisterCommand kExperiment("experiment", [](CLI::App& parent) {
   auto* cmd = parent.add_subcommand(
       "experiment",
       "Reproduce the paper's experiments (touch-z, touch-xy, deform-sequence, loop-times) and push nano-objects "
-      "(push-particle)");
+      "(push-particle, push-rod)");
   auto o = std::make_shared<ExperimentOptions>();
   cmd->add_option("NAME", o->name,
                   "touch-z (Fig. 8), touch-xy (Fig. 9), deform-sequence (Fig. 10), loop-times (Table 1), "
-                  "or push-particle")
+                  "push-particle or push-rod")
       ->required();
   cmd->add_option("--config", o->config, "TOML configuration (default: the paper's values, configs/paper.toml)");
   cmd->add_option("--out", o->out, "Output folder")->required();

@@ -37,6 +37,14 @@ ExperimentConfig push_config() {
   return c;
 }
 
+ExperimentConfig push_rod_config() {
+  ExperimentConfig c = push_config();
+  // A stiff tapping-mode lever (e.g. MikroMasch NSC15, nominal 40 N/m): the
+  // paper's 8 N/m lever rides up over a 32 nm tube before it moves it.
+  c.stack.afm.cantilever.kz = 40.0;
+  return c;
+}
+
 namespace {
 
 // Reads typed values out of a parsed TOML table and remembers which keys it
@@ -240,6 +248,18 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
                               {"speed", &pp.speed},
                               {"hold", &pp.hold}});
   r.string("push_particle", "material", pp.material);
+  PushRodParams& pr = c.push_rod;
+  r.numbers("push_rod", {{"x", &pr.x},
+                         {"y", &pr.y},
+                         {"length", &pr.length},
+                         {"radius", &pr.radius},
+                         {"end_arm", &pr.end_arm},
+                         {"apex_height", &pr.apex_height},
+                         {"gap", &pr.gap},
+                         {"push", &pr.push},
+                         {"speed", &pr.speed},
+                         {"hold", &pr.hold}});
+  r.string("push_rod", "material", pr.material);
 
   r.integer("render", "width", c.render.width);
   r.integer("render", "height", c.render.height);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "push_frame.hpp"
 #include "recorded_run.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/validate.hpp"
@@ -15,10 +16,6 @@
 #include "telenano/objects/scene_file.hpp"
 #include "telenano/physics/materials.hpp"
 #include "telenano/surface/sampling.hpp"
-#include "telenano/viewer/display_frame.hpp"
-#include "telenano/viewer/image.hpp"
-#include "telenano/viewer/object_glyphs.hpp"
-#include "telenano/viewer/still.hpp"
 
 namespace telenano::experiment {
 
@@ -59,42 +56,6 @@ void check(const PushParticleParams& p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidParameter("push_particle.x", p.x, "must be finite");
   if (!(p.apex_height < 2.0 * p.radius))
     throw InvalidParameter("push_particle.apex_height", p.apex_height, "must be below the sphere's top (2 radius)");
-}
-
-// The view of one moment: the scan from above, the objects, the tip and its force.
-void write_frame(const runtime::TeleopStack& stack, const objects::ObjectWorld& world, const Vec3& tip_S,
-                 const Vec3& force_S, const Vec3& view_centre_S, const RenderParams& size,
-                 const std::filesystem::path& png) {
-  objects::Scene now;
-  for (const objects::ObjectState& o : world.objects()) {
-    const std::string material(physics::materials()[o.material].name);
-    if (o.kind == objects::ObjectKind::kSphere) {
-      now.spheres.push_back({o.end0_S, o.radius, material});
-    } else {
-      now.rods.push_back({o.end0_S, o.end1_S, o.radius, material});
-    }
-  }
-  viewer::Scene scene;
-  scene.view = viewer::ViewMode::kImage2d;
-  scene.objects = viewer::object_glyphs(now);
-  if (!scene.objects.empty()) scene.objects[0].highlighted = true;  // the pushed one
-  scene.tip.p_ST = tip_S;
-  scene.tip.f_T_S = force_S;
-  scene.force.scale = viewer::ForceScale::kLog;
-  scene.force.floor = 0.01e-9;
-  scene.force.full_scale = 100e-9;
-  viewer::StillOptions still;
-  still.width = static_cast<int>(size.width);
-  still.height = static_cast<int>(size.height);
-  // The heights' scale over the substrate and the objects together (as
-  // render --objects does), so that a 50 nm sphere on a 1 nm rough wafer stays in view.
-  still.renderer.exaggeration = viewer::auto_exaggeration(stack.scan(), scene.objects);
-  // Zoomed in 3x on the push's path (about 700 nm of the 2 um scan), so that the
-  // 50 nm sphere shows beside the tip's marker.
-  const viewer::DisplayFrame frame = viewer::make_display_frame(stack.scan(), still.renderer.exaggeration);
-  scene.camera.target = frame.to_G(view_centre_S);
-  scene.camera.zoom(3.0);
-  viewer::write_png(png, viewer::render_still(stack.scan(), scene, still));
 }
 
 }  // namespace
@@ -140,8 +101,8 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   r.predicted_mode = std::string(objects::mode_name(pred.mode));
   if (!out.empty()) {
     std::filesystem::create_directories(out);
-    write_frame(stack, world, sc.start_xyz, Vec3::Zero(), c + Vec3(0.5 * pp.push, 0.0, 0.0), config.render,
-                out / "before.png");
+    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), c + Vec3(0.5 * pp.push, 0.0, 0.0), config.render,
+                     out / "before.png");
   }
   const Vec3 start_centre = world.object(0).centre_S();
   r.trace = run_recorded(stack, ticks_for(2.0 * pp.hold + t_push, sc.session.rate_hz), out, progress);
@@ -191,8 +152,8 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   if (!out.empty()) {
     write_trace_csv(r.trace, out / "trace.csv", true);
     plot_force_figure(r.trace, {"push-particle: a gold sphere pushed along +x", {0}, {0, 2}}, out / "force.png");
-    write_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, c + Vec3(0.5 * pp.push, 0.0, 0.0),
-                config.render, out / "after.png");
+    write_push_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, c + Vec3(0.5 * pp.push, 0.0, 0.0),
+                     config.render, out / "after.png");
     write_json({{"critical_force_N", r.critical_force_N},
                 {"predicted_critical_force_N", r.predicted_critical_force_N},
                 {"sensed_critical_force_N", r.sensed_critical_force_N},

@@ -6,6 +6,7 @@
 #include "telenano/experiment/config.hpp"
 #include "telenano/experiment/deform_sequence.hpp"
 #include "telenano/experiment/push_particle.hpp"
+#include "telenano/experiment/push_rod.hpp"
 #include "telenano/experiment/touch.hpp"
 
 namespace telenano::experiment {
@@ -94,13 +95,31 @@ RunOutcome push_particle(const fs::path& config, const fs::path& out, const std:
   return o;
 }
 
+RunOutcome push_rod(const fs::path& config, const fs::path& out, const std::function<void(double)>& progress,
+                    const std::atomic<bool>& /*cancel*/) {
+  const ExperimentConfig cfg = config.empty() ? push_rod_config() : load_config(config, push_rod_config());
+  const PushRodResult r = run_push_rod(cfg, out, progress);
+  RunOutcome o;
+  o.summary = {{"end push: turned", r.rotation_deg, "deg"},
+               {"end push: peak force", r.end_peak_force_N, "N"},
+               {"predicted turning load", r.predicted_rotation_load_N, "N"},
+               {"middle push: peak strain", r.max_bending_strain, ""},
+               {"breaking strain", r.breaking_strain, ""},
+               {"pieces", static_cast<double>(r.pieces), ""}};
+  o.files = {out / "summary.json",     out / "end_before.png", out / "end_after.png",   out / "middle_before.png",
+             out / "middle_after.png", out / "end_trace.csv",  out / "middle_trace.csv"};
+  o.figure = out / "middle_after.png";  // not recorded: two runs
+  return o;
+}
+
 }  // namespace
 
 std::vector<Runner> runners() {
   return {{"touch-z", "Fig. 8: approach, contact, pull-off along z", touch_z},
           {"touch-xy", "Fig. 9: the tip pushed into a feature's flank along x", touch_xy},
           {"deform-sequence", "Fig. 10: four frames of a dent in polystyrene", deform_sequence},
-          {"push-particle", "a 50 nm gold sphere pushed 300 nm: break-away against the statics", push_particle}};
+          {"push-particle", "a 50 nm gold sphere pushed 300 nm: break-away against the statics", push_particle},
+          {"push-rod", "a 500 nm nanotube pushed at its end (turns) and its middle (breaks)", push_rod}};
 }
 
 }  // namespace telenano::experiment

@@ -53,6 +53,19 @@ TEST(ExperimentCli, PushParticlePrintsTheNamedKeysAndWritesItsFiles) {
   std::filesystem::remove(cfg);
 }
 
+TEST(ExperimentCli, PushRodPrintsTheNamedKeys) {
+  const auto out = temp_path("push-rod");
+  const auto r = run_cli(TELENANO_EXE, {"experiment", "push-rod", "--out", out.string(), "--json"});
+  if (r.exit_code == 2 && r.err.find("EGL") != std::string::npos) GTEST_SKIP() << "no headless GL: " << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_GT(j.at("rotation_deg").get<double>(), 10.0);
+  EXPECT_TRUE(j.at("broken").get<bool>());
+  EXPECT_EQ(j.at("pieces").get<int>(), 2);
+  EXPECT_GT(j.at("max_bending_strain").get<double>(), 0.0);
+  std::filesystem::remove_all(out);
+}
+
 TEST(ExperimentCli, BadNamesAndConfigsAreRefused) {
   auto r = run_cli(TELENANO_EXE, {"experiment", "touch-q", "--out", temp_path("q").string()});
   EXPECT_EQ(r.exit_code, 2);

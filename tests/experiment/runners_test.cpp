@@ -46,11 +46,12 @@ const Runner& runner(const std::string& name) {
 
 TEST(Runners, OffersTheTouchesAndTheDeformSequence) {
   const std::vector<Runner> list = runners();
-  ASSERT_EQ(list.size(), 4u);
+  ASSERT_EQ(list.size(), 5u);
   EXPECT_EQ(list[0].name, "touch-z");
   EXPECT_EQ(list[1].name, "touch-xy");
   EXPECT_EQ(list[2].name, "deform-sequence");
   EXPECT_EQ(list[3].name, "push-particle");
+  EXPECT_EQ(list[4].name, "push-rod");
   for (const auto& e : list) EXPECT_TRUE(static_cast<bool>(e.run)) << e.name;
 }
 

@@ -300,8 +300,10 @@ TEST(SlaveStation, APushedSphereIsPublishedAsItMovesAndTheLoopStillAllocatesNoth
   ASSERT_TRUE(test::eventually([&] { return sphere_x() > 0.0; }));
   const double x0 = sphere_x();
   // A master moving the tip 0.1 nm a millisecond along +x, 30 nm in all,
-  // until the viewer has seen the sphere go 20 nm (a loaded machine takes longer).
-  for (int i = 0; i < 60000 && sphere_x() - x0 < 20e-9; ++i) {
+  // until the viewer has seen the sphere go 25 nm (a loaded machine takes
+  // longer). The sphere, adhered to the tip, follows the servo's jitter back
+  // and forth by a few picometres, so what is asserted after is 20 nm.
+  for (int i = 0; i < 60000 && sphere_x() - x0 < 25e-9; ++i) {
     ASSERT_TRUE(rig.commands.write(rig.command(o + Vec3(1e-10 * std::min(i, 300), 0.0, 0.0))));
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

@@ -17,6 +17,7 @@
 //   [loop]       rate_hz, max_substep, seed
 //   [touch_xy]   height, offset, travel, period
 //   [push_particle] x, y, radius, material, apex_height, gap, push, speed, hold
+//   [push_rod]   x, y, length, radius, material, end_arm, apex_height, gap, push, speed, hold
 //   [render]     width, height
 // An unknown key or table, a value of the wrong type or a syntax error is a
 // FormatError naming the file, the key and (for syntax) the line. Values are
@@ -59,6 +60,28 @@ struct PushParticleParams {
   double hold = 0.3;      // still before and after the push [s]
 };
 
+// push-rod (docs/objects.md, "Experiments"): a nanotube along x pushed
+// along +y twice, each time from rest: near one end (it turns about its
+// friction pivot) and at its middle (it bends, then breaks).
+struct PushRodParams {
+  double x = 1.0e-6, y = 1.0e-6;  // the rod's centre [m]
+  double length = 500e-9;         // [m] (the 500 nm tube)
+  // Outer radius [m]: a 32 nm multiwalled tube (Falvo et al. 1997 bent tubes
+  // of 20-30 nm), for which a middle push breaks the 500 nm rod and an end
+  // push turns it whole (docs/objects.md gives the strains).
+  double radius = 16e-9;
+  std::string material = "cnt";
+  double end_arm = 0.4;  // the end push's distance from the centre / length [-]
+  // Tip apex above the substrate [m]: low on the tube's side, so that the
+  // hundreds of nN the tube's adhesion asks for (docs/objects.md) press it
+  // sideways more than they lift the tip over it.
+  double apex_height = 1.5e-9;
+  double gap = 1e-9;      // tip-rod gap at the start [m]
+  double push = 300e-9;   // commanded tip travel along +y, each push [m]
+  double speed = 100e-9;  // [m/s]
+  double hold = 0.3;      // still before and after each push [s]
+};
+
 struct RenderParams {
   std::size_t width = 800;   // frames of deform-sequence [px]
   std::size_t height = 600;  // [px]
@@ -68,6 +91,7 @@ struct ExperimentConfig {
   runtime::StackConfig stack;  // surface, device, controller, instrument, loop
   TouchXyParams touch_xy;
   PushParticleParams push_particle;
+  PushRodParams push_rod;
   RenderParams render;
   std::string source = "built-in paper defaults";  // where it was read from
 };
@@ -78,6 +102,9 @@ ExperimentConfig paper_config();
 // The pushing experiments' defaults (identical to configs/push-particle.toml):
 // the paper's tip, cantilever and loop over a flat silicon substrate.
 ExperimentConfig push_config();
+// push-rod's (identical to configs/push-rod.toml): push_config() with a
+// 40 N/m lever, stiff enough to push a nanotube held by its adhesion.
+ExperimentConfig push_rod_config();
 
 // Reads a TOML file over `base` (default: the paper defaults). Throws FileError / FormatError.
 ExperimentConfig load_config(const std::filesystem::path& path);

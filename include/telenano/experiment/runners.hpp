@@ -60,7 +60,7 @@ struct RunCancelled : std::exception {
   const char* what() const noexcept override { return "experiment cancelled"; }
 };
 
-// touch-z, touch-xy, deform-sequence, push-particle, in that order. Each reads its config
+// touch-z, touch-xy, deform-sequence, push-particle, push-rod, in that order. Each reads its config
 // file (empty: paper_config()) on the calling thread and throws what
 // load_config and the run throw; deform-sequence renders on a headless
 // context of its own.

@@ -1,0 +1,148 @@
+#include "telenano/experiment/push_rod.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "push_frame.hpp"
+#include "recorded_run.hpp"
+#include "telenano/core/error.hpp"
+#include "telenano/core/validate.hpp"
+#include "telenano/objects/pushing.hpp"
+
+namespace telenano::experiment {
+namespace {
+
+void check(const PushRodParams& p) {
+  require_positive("push_rod.length", p.length);
+  require_positive("push_rod.radius", p.radius);
+  require_positive("push_rod.apex_height", p.apex_height);
+  require_positive("push_rod.gap", p.gap);
+  require_positive("push_rod.push", p.push);
+  require_positive("push_rod.speed", p.speed);
+  require_non_negative("push_rod.hold", p.hold);
+  if (!(p.end_arm >= 0.0 && p.end_arm < 0.5))
+    throw InvalidParameter("push_rod.end_arm", p.end_arm, "must be in [0, 0.5): the push's arm / the rod's length");
+  if (!(p.apex_height < 2.0 * p.radius))
+    throw InvalidParameter("push_rod.apex_height", p.apex_height, "must be below the rod's top (2 radius)");
+}
+
+// The rod's axis angle in the x-y plane [rad].
+double axis_angle(const objects::ObjectState& o) {
+  const Vec3 a = o.end1_S - o.end0_S;
+  return std::atan2(a.y(), a.x());
+}
+
+struct Stage {
+  std::vector<TraceRow> trace;
+  double rotation = 0.0;  // [rad]
+  double peak_strain = 0.0;
+  std::size_t pieces = 1;
+  bool broken = false;
+  objects::ObjectState start;  // the rod at rest, as the world derived it
+};
+
+// One push from rest: the tip `gap` from the rod's -y side at `arm` from its
+// centre along x, its apex apex_height above the substrate, moved push along +y.
+Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem::path& out, const char* name,
+              const Progress& progress) {
+  const PushRodParams& pr = config.push_rod;
+  runtime::StackConfig sc = config.stack;
+  sc.objects_file.clear();
+  sc.objects = {};
+  sc.objects.rods.push_back(objects::Rod{Vec3(pr.x - 0.5 * pr.length, pr.y, 0.0),
+                                         Vec3(pr.x + 0.5 * pr.length, pr.y, 0.0), pr.radius, pr.material});
+  const surface::HeightMap scan = runtime::load_stack_scan(sc);
+  const objects::Scene rested = runtime::load_stack_objects(sc, scan);
+  const objects::Rod& rod = rested.rods[0];
+  const Vec3 q = rod.end0_S + (0.5 + arm / pr.length) * (rod.end1_S - rod.end0_S);  // the axis point pushed
+  const double Rt = sc.afm.interaction.contact.radius;
+  const double bottom = q.z() - pr.radius;
+  const double dz = bottom + pr.apex_height + Rt - q.z();
+  const double reach = Rt + pr.radius + pr.gap;
+  const double dy = std::sqrt(std::max(0.0, reach * reach - dz * dz));
+  sc.start = runtime::StartPoint::kGiven;
+  sc.start_xyz = Vec3(q.x(), q.y() - dy, bottom + pr.apex_height);
+  sc.device = "scripted";
+  const double t_push = pr.push / pr.speed;
+  const Vec3 along(0.0, 0.0, -pr.push / sc.position_scale);  // +y of S is -z of D
+  sc.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman},
+                  {pr.hold, Vec3::Zero(), master::kButtonDeadman},
+                  {pr.hold + t_push, along, master::kButtonDeadman},
+                  {2.0 * pr.hold + t_push, along, master::kButtonDeadman}};
+  runtime::TeleopStack stack(sc);
+  const objects::ObjectWorld& world = *stack.object_world();
+  Stage st;
+  st.start = world.object(0);
+  const double angle0 = axis_angle(world.object(0));
+  const Vec3 view = q + Vec3(0.0, 0.5 * pr.push, 0.0);
+  if (!out.empty())
+    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), view, config.render,
+                     out / (std::string(name) + "_before.png"));
+  st.trace = run_recorded(stack, ticks_for(2.0 * pr.hold + t_push, sc.session.rate_hz), {}, progress);
+  st.rotation = axis_angle(world.object(0)) - angle0;
+  for (const objects::ObjectState& o : world.objects()) st.peak_strain = std::max(st.peak_strain, o.peak_strain);
+  st.pieces = world.size();
+  st.broken = world.counters().breaks > 0;
+  if (!out.empty()) {
+    write_trace_csv(st.trace, out / (std::string(name) + "_trace.csv"), true);
+    write_push_frame(stack, world, st.trace.back().p_ST, st.trace.back().f_T_S, view, config.render,
+                     out / (std::string(name) + "_after.png"));
+  }
+  return st;
+}
+
+}  // namespace
+
+PushRodResult run_push_rod(const ExperimentConfig& config, const std::filesystem::path& out, const Progress& progress) {
+  const PushRodParams& pr = config.push_rod;
+  check(pr);
+  if (!out.empty()) std::filesystem::create_directories(out);
+  const auto half = [&](double from) {
+    return Progress([&progress, from](double f) {
+      if (progress) progress(from + 0.5 * f);
+    });
+  };
+  const Stage end = push_at(config, pr.end_arm * pr.length, out, "end", half(0.0));
+  const Stage middle = push_at(config, 0.0, out, "middle", half(0.5));
+
+  PushRodResult r;
+  r.rotation_deg = std::abs(end.rotation) * 180.0 / std::numbers::pi;
+  r.end_broken = end.broken;
+  for (const TraceRow& row : end.trace) r.end_peak_force_N = std::max(r.end_peak_force_N, -row.f_truth_S.y());
+  r.max_bending_strain = middle.peak_strain;
+  r.broken = middle.broken;
+  r.pieces = middle.pieces;
+  r.end_trace = end.trace;
+  r.middle_trace = middle.trace;
+  // The statics without the tip's push down: friction per length f = mu (w' + f_ad').
+  const objects::ObjectState& o = end.start;
+  const double f = o.friction * (o.weight + o.adhesion);
+  const double L = pr.length, e = pr.end_arm * L;
+  r.predicted_rotation_load_N = objects::rod_rotation_threshold(f, L, e);
+  r.predicted_translation_load_N = f * L;
+  r.predicted_end_strain =
+      objects::rod_push_peak_strain(r.predicted_rotation_load_N, L, e, o.radius, o.youngs_modulus, o.second_moment);
+  r.predicted_middle_strain =
+      objects::rod_peak_strain(r.predicted_translation_load_N, L, o.radius, o.youngs_modulus, o.second_moment);
+  r.breaking_strain = o.breaking_strain;
+  if (!out.empty()) {
+    write_json({{"rotation_deg", r.rotation_deg},
+                {"end_broken", r.end_broken},
+                {"end_peak_force_N", r.end_peak_force_N},
+                {"max_bending_strain", r.max_bending_strain},
+                {"broken", r.broken},
+                {"pieces", r.pieces},
+                {"predicted_rotation_load_N", r.predicted_rotation_load_N},
+                {"predicted_translation_load_N", r.predicted_translation_load_N},
+                {"predicted_end_strain", r.predicted_end_strain},
+                {"predicted_middle_strain", r.predicted_middle_strain},
+                {"breaking_strain", r.breaking_strain},
+                {"config", config.source}},
+               out / "summary.json");
+  }
+  if (progress) progress(1.0);
+  return r;
+}
+
+}  // namespace telenano::experiment
