@@ -10,6 +10,7 @@
 //   [cantilever] length, width, thickness, tip_height, kz, tilt_deg, poisson,
 //                youngs_modulus, yield_strength, density
 //   [sensor]     sensitivity, electronic_noise, adc_bits, temperature
+//   [stage]      sensor_noise (the three axes')
 //   [master]     device, spec, profile, depth, approach_time, hold_time,
 //                retract_time, width, period, cycles
 //   [control]    architecture ("position-force" | "position-position"),
