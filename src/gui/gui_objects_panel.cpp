@@ -69,12 +69,15 @@ bool GuiApp::save_objects(const std::string& path) {
   return false;
 }
 
-// The session's objects as the view draws them, the panel's selection highlighted.
+// The session's objects as the view draws them.
 void GuiApp::show_objects() {
   scene_.objects =
       session_ != nullptr ? viewer::object_glyphs(session_->objects()) : std::vector<viewer::ObjectGlyph>{};
+  // The selected object, and the one the tip pushes, in the highlight colour.
   const std::optional<std::size_t> sel = object_editor_.selected();
-  for (std::size_t i = 0; i < scene_.objects.size(); ++i) scene_.objects[i].highlighted = sel && *sel == i;
+  const long pushed = session_ != nullptr ? session_->pushed_object() : -1;
+  for (std::size_t i = 0; i < scene_.objects.size(); ++i)
+    scene_.objects[i].highlighted = (sel && *sel == i) || static_cast<long>(i) == pushed;
 }
 
 void GuiApp::panel_objects() {

@@ -50,6 +50,10 @@ class StackSession final : public GuiSession {
     follow_objects();
     return applied_;
   }
+  long pushed_object() const override {
+    follow_objects();
+    return pushed_;
+  }
   Vec3 start_point() const override { return stack_->start(); }
   double kz() const override { return stack_->afm().cantilever().kz(); }
   double tip_radius() const override { return stack_->config().afm.interaction.contact.radius; }
@@ -67,12 +71,14 @@ class StackSession final : public GuiSession {
       }
       states_[r.id] = r;
       ++applied_;
+      pushed_ = static_cast<long>(r.id);  // the feed carries objects that moved, changed mode or broke
     }
   }
 
   std::unique_ptr<runtime::TeleopStack> stack_;
   mutable std::vector<runtime::ObjectRecord> states_;  // by object id
   mutable std::uint64_t applied_ = 0;                  // object states taken from the feed
+  mutable long pushed_ = -1;                           // the object that moved last
 };
 
 }  // namespace telenano::gui

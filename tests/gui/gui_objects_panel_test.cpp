@@ -1,6 +1,7 @@
 // The Objects panel as the user works it, in a headless ImGui frame on EGL
 // with the session running: objects added, moved, deleted and saved reach
 // the stack (the slave's scene) and the view.
+#include <cmath>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 namespace telenano::gui {
 namespace {
 
+using test::eventually;
 using test::GuiHarness;
 using test::press;
 
@@ -93,6 +95,42 @@ TEST(GuiObjectsPanel, AScenesObjectsFromTheCommandLineAreShown) {
   ASSERT_TRUE(app.apply_objects(app.object_editor().scene())) << app.error();
   EXPECT_EQ(app.stack()->objects().size(), 2u);
   EXPECT_TRUE(app.stack()->config().objects_file.empty());
+}
+
+}  // namespace
+}  // namespace telenano::gui
+
+namespace telenano::gui {
+namespace {
+
+TEST(GuiObjectsPanel, ThePushedSphereMovesInTheViewAndIsHighlighted) {
+  TELENANO_REQUIRE_GL();
+  GuiHarness h;
+  // A polished 2 x 2 um wafer (the view needs some relief), a gold sphere at (1, 1) um,
+  // the scripted tip 1 nm from its side, apex 8 nm up, pushed 30 nm along +x
+  // (alpha_p = 1e-6: 30 mm of master travel).
+  GuiSettings s = test::small_gui_settings();
+  s.stack.surface = "synthetic:rough,xres=128,yres=128,xreal=2e-6,yreal=2e-6,rms=0.15e-9";
+  s.stack.objects.spheres.push_back({Vec3(1e-6, 1e-6, 0.0), 25e-9, "gold"});
+  const double dz = 30e-9 + 8e-9 - 25e-9, dx = std::sqrt(56e-9 * 56e-9 - dz * dz);
+  s.stack.start = runtime::StartPoint::kGiven;
+  s.stack.start_xyz = Vec3(1e-6 - dx, 1e-6, 8e-9);
+  s.stack.device = "scripted";
+  const Vec3 along(30e-3, 0.0, 0.0);
+  s.stack.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman},
+                       {0.2, Vec3::Zero(), master::kButtonDeadman},
+                       {0.5, along, master::kButtonDeadman},
+                       {60.0, along, master::kButtonDeadman}};
+  GuiApp app(s);
+  ASSERT_NE(app.stack(), nullptr) << app.error();
+  h.frame(app);
+  ASSERT_EQ(app.scene().objects.size(), 1u);
+  const double x0 = app.scene().objects[0].a_S.x();
+  EXPECT_TRUE(eventually([&] { return app.scene().objects[0].a_S.x() - x0 > 20e-9; }, [&] { h.frame(app); }))
+      << "the sphere is drawn at " << 1e9 * (app.scene().objects[0].a_S.x() - x0) << " nm from its start";
+  EXPECT_TRUE(app.scene().objects[0].highlighted) << "the pushed sphere";
+  EXPECT_EQ(app.object_editor().scene().spheres[0].centre_S.x(), app.scene().objects[0].a_S.x())
+      << "the panel lists it where it is";
 }
 
 }  // namespace

@@ -41,6 +41,8 @@ class GuiSession {
   // count that changes whenever they do (the view redraws them then).
   virtual objects::Scene objects() const { return {}; }
   virtual std::uint64_t objects_version() const { return 0; }
+  // The object the tip pushed last (its number in objects()), or -1 when none has moved.
+  virtual long pushed_object() const { return -1; }
   // The surface point the tip started over, in S [m].
   virtual Vec3 start_point() const = 0;
   virtual double kz() const = 0;          // cantilever normal stiffness [N/m]
