@@ -12,8 +12,8 @@ namespace telenano::experiment {
 
 // The view of one moment: the scan from above, the objects, the tip and its force.
 void write_push_frame(const runtime::TeleopStack& stack, const objects::ObjectWorld& world, const Vec3& tip_S,
-                      const Vec3& force_S, const Vec3& view_centre_S, const RenderParams& size,
-                      const std::filesystem::path& png) {
+                      const Vec3& force_S, const Vec3& view_centre_S, const std::vector<Vec3>& path,
+                      const RenderParams& size, const std::filesystem::path& png) {
   objects::Scene now;
   for (const objects::ObjectState& o : world.objects()) {
     const std::string material(physics::materials()[o.material].name);
@@ -27,6 +27,7 @@ void write_push_frame(const runtime::TeleopStack& stack, const objects::ObjectWo
   scene.view = viewer::ViewMode::kImage2d;
   scene.objects = viewer::object_glyphs(now);
   if (!scene.objects.empty()) scene.objects[0].highlighted = true;  // the pushed one
+  if (!path.empty()) scene.object_paths = {path};
   scene.tip.p_ST = tip_S;
   scene.tip.f_T_S = force_S;
   scene.force.scale = viewer::ForceScale::kLog;

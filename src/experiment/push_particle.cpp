@@ -101,7 +101,7 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   r.predicted_mode = std::string(objects::mode_name(pred.mode));
   if (!out.empty()) {
     std::filesystem::create_directories(out);
-    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), c + Vec3(0.5 * pp.push, 0.0, 0.0), config.render,
+    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), c + Vec3(0.5 * pp.push, 0.0, 0.0), {}, config.render,
                      out / "before.png");
   }
   const Vec3 start_centre = world.object(0).centre_S();
@@ -152,7 +152,9 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   if (!out.empty()) {
     write_trace_csv(r.trace, out / "trace.csv", true);
     plot_force_figure(r.trace, {"push-particle: a gold sphere pushed along +x", {0}, {0, 2}}, out / "force.png");
-    write_push_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, c + Vec3(0.5 * pp.push, 0.0, 0.0),
+    std::vector<Vec3> path;
+    for (const TraceRow& row : r.trace) path.push_back(row.object_S);
+    write_push_frame(stack, world, r.trace.back().p_ST, r.trace.back().f_T_S, c + Vec3(0.5 * pp.push, 0.0, 0.0), path,
                      config.render, out / "after.png");
     write_json({{"critical_force_N", r.critical_force_N},
                 {"predicted_critical_force_N", r.predicted_critical_force_N},

@@ -77,7 +77,7 @@ Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem:
   const double angle0 = axis_angle(world.object(0));
   const Vec3 view = q + Vec3(0.0, 0.5 * pr.push, 0.0);
   if (!out.empty())
-    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), view, config.render,
+    write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), view, {}, config.render,
                      out / (std::string(name) + "_before.png"));
   st.trace = run_recorded(stack, ticks_for(2.0 * pr.hold + t_push, sc.session.rate_hz), {}, progress);
   st.rotation = axis_angle(world.object(0)) - angle0;
@@ -86,7 +86,9 @@ Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem:
   st.broken = world.counters().breaks > 0;
   if (!out.empty()) {
     write_trace_csv(st.trace, out / (std::string(name) + "_trace.csv"), true);
-    write_push_frame(stack, world, st.trace.back().p_ST, st.trace.back().f_T_S, view, config.render,
+    std::vector<Vec3> path;
+    for (const TraceRow& row : st.trace) path.push_back(row.object_S);
+    write_push_frame(stack, world, st.trace.back().p_ST, st.trace.back().f_T_S, view, path, config.render,
                      out / (std::string(name) + "_after.png"));
   }
   return st;

@@ -86,6 +86,8 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
   last_tick_ = 0;
   object_editor_.reset(session.objects());
   objects_version_ = session.objects_version();
+  object_paths_.clear();
+  extend_paths(object_editor_.scene());
   const surface::HeightMap& scan = session.scan();
   object_place_ = Vec3(scan.x_of_col(scan.xres / 2), scan.y_of_row(scan.yres / 2), 0.0);
   show_objects();
@@ -191,6 +193,7 @@ void GuiApp::follow_session() {
     const std::optional<std::size_t> keep = object_editor_.selected();
     object_editor_.reset(session_->objects());
     object_editor_.select(keep);
+    extend_paths(object_editor_.scene());
     show_objects();
   }
 

@@ -69,6 +69,23 @@ bool GuiApp::save_objects(const std::string& path) {
   return false;
 }
 
+// Each object's centre appended to its path when it has moved 0.5 nm or more
+// since the path's last point; a path keeps its newest 4096 points.
+void GuiApp::extend_paths(const objects::Scene& now) {
+  constexpr double kStep = 0.5e-9;        // [m]
+  constexpr std::size_t kLongest = 4096;  // points per path
+  std::vector<Vec3> centres;
+  for (const objects::Sphere& sp : now.spheres) centres.push_back(sp.centre_S);
+  for (const objects::Rod& r : now.rods) centres.push_back(0.5 * (r.end0_S + r.end1_S));
+  object_paths_.resize(centres.size());
+  for (std::size_t i = 0; i < centres.size(); ++i) {
+    std::vector<Vec3>& path = object_paths_[i];
+    if (!path.empty() && (centres[i] - path.back()).norm() < kStep) continue;
+    if (path.size() >= kLongest) path.erase(path.begin(), path.begin() + kLongest / 2);
+    path.push_back(centres[i]);
+  }
+}
+
 // The session's objects as the view draws them.
 void GuiApp::show_objects() {
   scene_.objects =
@@ -78,6 +95,7 @@ void GuiApp::show_objects() {
   const long pushed = session_ != nullptr ? session_->pushed_object() : -1;
   for (std::size_t i = 0; i < scene_.objects.size(); ++i)
     scene_.objects[i].highlighted = (sel && *sel == i) || static_cast<long>(i) == pushed;
+  scene_.object_paths = show_paths_ ? object_paths_ : std::vector<std::vector<Vec3>>{};
 }
 
 void GuiApp::panel_objects() {

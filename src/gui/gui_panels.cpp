@@ -142,6 +142,8 @@ void GuiApp::panel_view() {
   ImGui::Checkbox("colour bar", &scene_.show_colour_bar);
   ImGui::SameLine();
   ImGui::Checkbox("readout", &scene_.show_readout);
+  ImGui::SameLine();
+  if (ImGui::Checkbox("object paths", &show_paths_)) show_objects();
   if (ImGui::Button("Reset camera")) scene_.camera = viewer::OrbitCamera{};
   ImGui::TextDisabled("left drag: device x-y; wheel, PgUp/PgDn: z;");
   ImGui::TextDisabled("right drag: orbit; middle: pan; ctrl+wheel: zoom");

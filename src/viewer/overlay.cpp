@@ -199,6 +199,15 @@ void readout(const Painter& pt, const Renderer& r, const Scene& scene) {
   }
 }
 
+// The objects' paths, as lines over the view, a little above the surface so
+// that the 3-D view does not hide them under its relief.
+void object_paths(const Painter& pt, const Renderer& r, const Scene& scene) {
+  constexpr ImU32 kPath = IM_COL32(255, 150, 60, 230);
+  for (const std::vector<Vec3>& path : scene.object_paths)
+    for (std::size_t i = 1; i < path.size(); ++i)
+      pt.line(r.frame().to_G(path[i - 1]), r.frame().to_G(path[i]), kPath, 2.0f);
+}
+
 }  // namespace
 
 void draw_overlay(ImDrawList& list, const Renderer& renderer, const Scene& scene, int width, int height, float origin_x,
@@ -215,6 +224,7 @@ void draw_overlay(ImDrawList& list, const Renderer& renderer, const Scene& scene
       axes_3d(pt, renderer);
     }
   }
+  object_paths(pt, renderer, scene);
   if (scene.show_colour_bar) colour_bar(pt, renderer, scene, width, height);
   if (scene.show_readout && scene.tip.show) readout(pt, renderer, scene);
   list.PopClipRect();

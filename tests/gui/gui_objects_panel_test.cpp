@@ -129,6 +129,13 @@ TEST(GuiObjectsPanel, ThePushedSphereMovesInTheViewAndIsHighlighted) {
   EXPECT_TRUE(eventually([&] { return app.scene().objects[0].a_S.x() - x0 > 20e-9; }, [&] { h.frame(app); }))
       << "the sphere is drawn at " << 1e9 * (app.scene().objects[0].a_S.x() - x0) << " nm from its start";
   EXPECT_TRUE(app.scene().objects[0].highlighted) << "the pushed sphere";
+  // Its path: from where it started to where it is, drawn by the view.
+  ASSERT_EQ(app.object_paths().size(), 1u);
+  const std::vector<Vec3>& path = app.object_paths()[0];
+  ASSERT_GE(path.size(), 2u);  // a point a frame, when the sphere has moved
+  EXPECT_NEAR(path.front().x(), x0, 1e-12);
+  EXPECT_GT(path.back().x() - path.front().x(), 20e-9);
+  EXPECT_EQ(app.scene().object_paths.size(), 1u);
   EXPECT_EQ(app.object_editor().scene().spheres[0].centre_S.x(), app.scene().objects[0].a_S.x())
       << "the panel lists it where it is";
 }

@@ -102,6 +102,8 @@ class GuiApp {
   bool apply_objects(const objects::Scene& scene);
   // The Objects panel's scene, selection and file.
   ObjectEditor& object_editor() noexcept { return object_editor_; }
+  // The paths the session's objects took so far (what the view draws), in S [m].
+  const std::vector<std::vector<Vec3>>& object_paths() const noexcept { return object_paths_; }
   // Saves the panel's scene to `path`; failures go to error().
   bool save_objects(const std::string& path);
 
@@ -177,6 +179,7 @@ class GuiApp {
   void panel_objects();
   void panel_object_add();
   void show_objects();
+  void extend_paths(const objects::Scene& now);
   void panel_experiments();
   void experiment_results();
   void follow_experiment();
@@ -213,8 +216,10 @@ class GuiApp {
   std::string rod_material_ = "cnt";
   Vec3 object_place_ = Vec3::Zero();  // where "Add" puts the new object's centre in S [m]
   std::string objects_path_ = "scene.toml";
-  std::uint64_t last_tick_ = 0;        // tick of the snapshot last plotted
-  std::uint64_t objects_version_ = 0;  // the session's objects_version() last drawn
+  std::vector<std::vector<Vec3>> object_paths_;  // each object's centres as it moved, in S [m]
+  bool show_paths_ = true;                       // the View panel's "object paths"
+  std::uint64_t last_tick_ = 0;                  // tick of the snapshot last plotted
+  std::uint64_t objects_version_ = 0;            // the session's objects_version() last drawn
   std::uint64_t dents_shown_ = 0;
   int width_ = 1, height_ = 1;
 

@@ -51,9 +51,12 @@ struct Scene {
   TipMarker tip;
   ForceGlyph force;
   std::vector<ObjectGlyph> objects;  // nanoparticles and rods on the scan
-  bool show_axes = true;             // axes with ticks in physical units, and the scale bar
-  bool show_colour_bar = true;       // palette bar with its heights in nm
-  bool show_readout = true;          // the tip position and the force components as text
+  // Paths the objects took, each a polyline of centres in S [m] (the overlay
+  // draws them; empty: none).
+  std::vector<std::vector<Vec3>> object_paths;
+  bool show_axes = true;        // axes with ticks in physical units, and the scale bar
+  bool show_colour_bar = true;  // palette bar with its heights in nm
+  bool show_readout = true;     // the tip position and the force components as text
   Rgb8 background{30, 33, 38};
 };
 
