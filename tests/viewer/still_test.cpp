@@ -69,6 +69,33 @@ TEST(Still, ObjectsAreDrawnWhereTheyLieInBothViews) {
   }
 }
 
+TEST(Still, AnObjectsPathIsDrawnOverTheView) {
+  TELENANO_REQUIRE_GL();
+  // A gray 2-D image with the overlay, and a path across its lower half only
+  // (y = 0.25 um, x from 0.2 to 0.8 um): orange pixels below the middle, none above.
+  surface::RoughParams rp;
+  rp.xres = rp.yres = 64;
+  rp.xreal = rp.yreal = 1e-6;
+  const surface::HeightMap m = surface::make_rough(rp);
+  Scene s;
+  s.view = ViewMode::kImage2d;
+  s.palette = Palette::kGray;
+  s.tip.show = false;
+  s.show_colour_bar = false;
+  s.object_paths = {{Vec3(0.2e-6, 0.25e-6, 0.0), Vec3(0.5e-6, 0.25e-6, 0.0), Vec3(0.8e-6, 0.25e-6, 0.0)}};
+  StillOptions o;
+  o.width = o.height = 256;
+  const RgbaImage img = render_still(m, s, o);
+  int below = 0, above = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const Rgb8 c = img.at(x, y);
+      (y > img.height / 2 ? below : above) += c.r > c.b + 100 && c.g > c.b + 30 ? 1 : 0;
+    }
+  EXPECT_GT(below, 60) << "the path's line";
+  EXPECT_EQ(above, 0);
+}
+
 TEST(Still, BadInputFailsBeforeAnyDrawing) {
   // These fail without a GL context too: the checks come first.
   surface::HeightMap flat = surface::make_height_map(8, 8, 1e-6, 1e-6);
