@@ -41,8 +41,14 @@ void SimulatedAfm::attach_objects(objects::ObjectWorld* world) {
     cp.contact.sample = mat.elastic();
     cp.contact.work_of_adhesion =
         physics::work_of_adhesion_from_hamaker(physics::combined_hamaker(tip_hamaker, mat.hamaker));
-    cp.van_der_waals = false;
-    cp.capillary = false;
+    // The same laws as the tip's with the surface (docs/slave.md): the van der
+    // Waals tail with the pair's combined Hamaker constant, the meniscus at
+    // the same humidity; each on when the surface contact has it.
+    cp.van_der_waals = p_.interaction.van_der_waals;
+    cp.hamaker = physics::combined_hamaker(tip_hamaker, mat.hamaker);
+    cp.capillary = p_.interaction.capillary;
+    cp.relative_humidity = p_.interaction.relative_humidity;
+    cp.contact_angle = p_.interaction.contact_angle;
     cp.friction_coefficient = world->parameters().tip_friction;
     models.push_back(ObjectContactModel{o.material, o.radius, AdhesiveContact(cp)});
   }
@@ -105,14 +111,15 @@ void SimulatedAfm::solve_object_contact(double h) noexcept {
 // Newton from `start` (the contact's gap now, a few picometres away) with
 // the law's own slope, kept inside a bracket that bisects when a step leaves
 // it; NaN when the branch does not reach the target.
-double SimulatedAfm::attached_gap_for(const AdhesiveContact& contact, double target, double start) const noexcept {
+double SimulatedAfm::attached_gap_for(const AdhesiveContact& contact, double target, double start,
+                                      bool meniscus) const noexcept {
   double lo = -0.5 * p_.interaction.contact.radius;  // deep in: repulsive
   double hi = contact.md().jump_off_separation();    // the branch's end: most attractive
-  if (!(target <= contact.force_at(lo, true, false).f && target >= contact.force_at(hi, true, false).f))
+  if (!(target <= contact.force_at(lo, true, meniscus).f && target >= contact.force_at(hi, true, meniscus).f))
     return std::numeric_limits<double>::quiet_NaN();
   double g = std::clamp(start, lo, hi);
   for (int i = 0; i < 40; ++i) {
-    const ForceAt fa = contact.force_at(g, true, false);
+    const ForceAt fa = contact.force_at(g, true, meniscus);
     const double r = fa.f - target;
     if (std::abs(r) <= 1e-6 * std::abs(target) + 1e-15) break;
     (r > 0.0 ? lo : hi) = g;
@@ -145,7 +152,7 @@ void SimulatedAfm::push_object(const objects::ObjectContact& c, double h) noexce
   // side (push or pull) the load is on.
   const double target = std::copysign(world_->parameters().kinetic_fraction * assessed.threshold / s, fn);
   const AdhesiveContact& contact = object_models_[object_.model].contact;
-  const double g_target = attached_gap_for(contact, target, object_.contact.gap);
+  const double g_target = attached_gap_for(contact, target, object_.contact.gap, object_.contact.meniscus);
   if (!std::isfinite(g_target)) {
     world_->push(c.object, on_object, centre, h, object_.load_stiffness);
     return;
