@@ -30,7 +30,13 @@ TEST(PushParticle, TheSphereBreaksAwayAtThePredictedLoadAndGoesTheWholePush) {
   EXPECT_GE(r.distance_m, 0.9 * r.push_distance_m);
   EXPECT_LE(r.distance_m, r.push_distance_m + 5e-9);  // it goes with the tip, not beyond it
   EXPECT_LT(r.lateral_deviation_m, 10e-9);
-  EXPECT_GT(r.break_away_t, c.push_particle.hold - 0.1);  // not before the tip reached it
+  // Before the push the sphere, adhered to the tip once the van der Waals tail
+  // pulled them together, only follows the servo's jitter: it stays within a nm.
+  for (const TraceRow& row : r.trace) {
+    if (row.t < c.push_particle.hold) {
+      ASSERT_LT((row.object_S - r.trace.front().object_S).norm(), 1e-9) << "at t = " << row.t << " s";
+    }
+  }
   // The sensor reads the push too, through its noise and ADC step.
   EXPECT_GT(r.sensed_critical_force_N, 0.0);
 }
