@@ -1,5 +1,5 @@
 // The quasi-static statics of an object pushed by the AFM tip on a substrate
-// (/work/shared/docs/next-wave-notes.md A.1-A.3; docs/objects.md, "Pushing"):
+// (docs/objects.md, "Pushing", its cases A.1-A.3 and their sources):
 // the lateral loads at which a sphere slides, rolls or spins and a rod
 // rotates or translates, the peak bending strain of a pushed rod, and the
 // mode the lowest threshold selects. Pure functions, SI units, real-time
