@@ -238,6 +238,19 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
                          {"travel", &c.touch_xy.travel},
                          {"period", &c.touch_xy.period}});
 
+  // How objects are pushed (objects/object_world.hpp); the tip radius is the [tip] one.
+  objects::ObjectWorldParameters& ow = s.object_world;
+  r.string("objects", "tip_material", ow.tip_material);
+  r.string("objects", "substrate_material", ow.substrate_material);
+  r.boolean("objects", "gravity", ow.gravity);
+  r.numbers("objects", {{"rolling_distance_per_radius", &ow.rolling_distance_per_radius},
+                        {"tip_friction", &ow.tip_friction},
+                        {"default_friction", &ow.default_friction},
+                        {"kinetic_fraction", &ow.kinetic_fraction},
+                        {"max_step", &ow.max_step},
+                        {"search_range", &ow.search_range}});
+  r.integer("objects", "rod_piece_capacity", ow.rod_piece_capacity);
+
   PushParticleParams& pp = c.push_particle;
   r.numbers("push_particle", {{"x", &pp.x},
                               {"y", &pp.y},

@@ -41,6 +41,17 @@ TEST(PushParticle, TheSphereBreaksAwayAtThePredictedLoadAndGoesTheWholePush) {
   EXPECT_GT(r.sensed_critical_force_N, 0.0);
 }
 
+TEST(PushParticle, AKineticThresholdBelowTheStaticOneGivesStickSlip) {
+  ExperimentConfig c =
+      parse_config("[objects]\nkinetic_fraction = 0.5\n[push_particle]\npush = 60e-9\n", "stick.toml", push_config());
+  ASSERT_EQ(c.stack.object_world.kinetic_fraction, 0.5);
+  const PushParticleResult r = run_push_particle(c, {});
+  EXPECT_EQ(r.mode, "stick-slip");
+  EXPECT_GT(r.slip_events, 3u);
+  // Each slip releases the load to half the threshold: the sphere still goes with the tip.
+  EXPECT_GE(r.distance_m, 0.8 * r.push_distance_m);
+}
+
 TEST(PushParticle, PredictionIsTheLowestThresholdAtTheContactsGeometry) {
   objects::ObjectState o;
   o.radius = 25e-9;

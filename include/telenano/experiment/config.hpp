@@ -17,6 +17,9 @@
 //                alpha_p, alpha_f, passivity, local_damping
 //   [loop]       rate_hz, max_substep, seed
 //   [touch_xy]   height, offset, travel, period
+//   [objects]    tip_material, substrate_material, gravity, rolling_distance_per_radius,
+//                tip_friction, default_friction, kinetic_fraction, max_step, search_range,
+//                rod_piece_capacity (objects::ObjectWorldParameters)
 //   [push_particle] x, y, radius, material, apex_height, gap, push, speed, hold
 //   [push_rod]   x, y, length, radius, material, end_arm, apex_height, gap, push, speed, hold
 //   [render]     width, height
