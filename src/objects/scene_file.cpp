@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <initializer_list>
@@ -42,8 +43,10 @@ class ObjectReader {
   double number(std::string_view key) const {
     const toml::node* n = table_.get(key);
     if (n == nullptr) throw FormatError(file_, kFormat, fmt::format("{}: {} is missing", object_, key));
+    // An integer is a number too, also one past 2^53 that a double cannot hold exactly.
+    if (const auto i = n->value_exact<std::int64_t>(); i && n->is_integer()) return static_cast<double>(*i);
     const auto v = n->value<double>();
-    if (!v || !(n->is_floating_point() || n->is_integer()))
+    if (!v || !n->is_floating_point())
       throw FormatError(file_, kFormat,
                         fmt::format("{}: {} must be a number (line {})", object_, key, n->source().begin.line));
     return *v;
@@ -146,16 +149,24 @@ std::string format_scene(const Scene& scene) {
     out << toml::value<std::string>(text);
     return out.str();
   };
+  // A TOML float with every digit: 3.2e16 written as %.17g is "32000000000000000",
+  // an integer literal, so a float without '.' or an exponent gets ".0".
+  const auto number = [](double v) {
+    std::string t = fmt::format("{:.17g}", v);
+    if (t.find_first_of(".eEn") == std::string::npos) t += ".0";
+    return t;
+  };
   std::string out = "# telenano scene: objects on the substrate, frame S, SI units (docs/objects.md)\n";
   for (const Sphere& o : scene.spheres) {
-    out += fmt::format("\n[[sphere]]\nx = {:.17g}  # centre [m]\ny = {:.17g}\nradius = {:.17g}  # [m]\nmaterial = {}\n",
-                       o.centre_S.x(), o.centre_S.y(), o.radius, quoted(o.material));
+    out += fmt::format("\n[[sphere]]\nx = {}  # centre [m]\ny = {}\nradius = {}  # [m]\nmaterial = {}\n",
+                       number(o.centre_S.x()), number(o.centre_S.y()), number(o.radius), quoted(o.material));
   }
   for (const Rod& o : scene.rods) {
     out += fmt::format(
-        "\n[[rod]]\nx0 = {:.17g}  # end points [m]\ny0 = {:.17g}\nx1 = {:.17g}\ny1 = {:.17g}\nradius = {:.17g}  # [m]\n"
+        "\n[[rod]]\nx0 = {}  # end points [m]\ny0 = {}\nx1 = {}\ny1 = {}\nradius = {}  # [m]\n"
         "material = {}\n",
-        o.end0_S.x(), o.end0_S.y(), o.end1_S.x(), o.end1_S.y(), o.radius, quoted(o.material));
+        number(o.end0_S.x()), number(o.end0_S.y()), number(o.end1_S.x()), number(o.end1_S.y()), number(o.radius),
+        quoted(o.material));
   }
   return out;
 }

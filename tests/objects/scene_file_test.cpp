@@ -81,6 +81,25 @@ TEST(SceneFile, WrittenAndReadBackIsTheSameSceneBitForBit) {
   std::filesystem::remove(path);
 }
 
+TEST(SceneFile, WholeNumbersAndHugeOnesRoundTrip) {
+  // Integers are numbers; a huge coordinate written as %.17g has no '.' or
+  // exponent, and must still read back as the same float (a fuzzer's find).
+  const Scene s =
+      parse_scene("[[rod]]\nx0 = 31999999e9\ny0 = 1\nx1 = 9\ny1 = 499e-07\nradius = 1\nmaterial = 'cnt'\n", "big.toml");
+  ASSERT_EQ(s.rods.size(), 1u);
+  EXPECT_EQ(s.rods[0].end0_S.x(), 31999999e9);
+  EXPECT_EQ(s.rods[0].end0_S.y(), 1.0);
+  const std::string text = format_scene(s);
+  EXPECT_NE(text.find("x0 = 31999999000000000.0"), std::string::npos) << text;
+  const Scene back = parse_scene(text, "big-written.toml");
+  EXPECT_EQ(back.rods[0].end0_S, s.rods[0].end0_S);
+  EXPECT_EQ(format_scene(back), text);
+  // An integer beyond what the reader can hold is refused, not wrapped.
+  EXPECT_THROW((void)parse_scene("[[sphere]]\nx = 99999999999999999999\ny = 1\nradius = 1\nmaterial = 'gold'\n",
+                                 "overflow.toml"),
+               FormatError);
+}
+
 TEST(SceneFile, AFailedWriteLeavesTheOldFileWhole) {
   const auto dir = test::temp_path("scene-dir");
   std::filesystem::create_directories(dir);
