@@ -88,8 +88,10 @@ void GuiApp::extend_paths(const objects::Scene& now) {
 
 // The session's objects as the view draws them.
 void GuiApp::show_objects() {
+  // The panel's scene, which holds the session's objects as last taken: the
+  // view and the panel show the same moment (a second take could be newer).
   scene_.objects =
-      session_ != nullptr ? viewer::object_glyphs(session_->objects()) : std::vector<viewer::ObjectGlyph>{};
+      session_ != nullptr ? viewer::object_glyphs(object_editor_.scene()) : std::vector<viewer::ObjectGlyph>{};
   // The selected object, and the one the tip pushes, in the highlight colour.
   const std::optional<std::size_t> sel = object_editor_.selected();
   const long pushed = session_ != nullptr ? session_->pushed_object() : -1;
