@@ -97,9 +97,10 @@ struct NetnsResult {
   int station_rc = -1;
   LinkSnapshot master_link;
   control::ControllerWarnings warnings;
-  double clamp = 0.0;       // the controller's force cap [N]
-  double max_speed = 0.0;   // its stage speed cap [m/s]
-  double rate_limit = 0.0;  // its force rate cap [N/s]
+  double clamp = 0.0;        // the controller's force cap [N]
+  double max_speed = 0.0;    // its stage speed cap [m/s]
+  double rate_limit = 0.0;   // its force rate cap [N/s]
+  double max_damping = 0.0;  // its passivity damping cap [N s/m]
   SlaveStationStats station;
 };
 
@@ -174,6 +175,7 @@ int netns_session(const LinkPlan& plan, const std::string& record, NetnsResult& 
   r.clamp = master.controller().params().force_limits.max_force;
   r.max_speed = master.controller().params().stage_limits.max_speed;
   r.rate_limit = master.controller().params().force_limits.max_force_rate;
+  r.max_damping = master.controller().params().passivity.max_damping;
   runtime::Recorder rec(record, runtime::RecorderParams{});
   rec.start();
   master.session().attach_recorder(rec);
@@ -272,7 +274,10 @@ void expect_stable_and_cut_handled(const runtime::Recording& rec, const NetnsRes
   // Forces to zero within the timeout: the watchdog trips 21 ticks (20 ms)
   // after the last fresh sample and the fade has brought the force down by then.
   EXPECT_EQ(a - fresh, 21u);
-  EXPECT_LT(norm(s[a - 1].f_DM), 0.05) << "at the end of the fade only the passivity damping may be left";
+  // At the end of the fade (stale for the whole timeout) only the passivity
+  // damping may be left: at most its cap times the hand's speed then.
+  EXPECT_LE(norm(s[a - 1].f_DM), r.max_damping * norm(s[a - 1].v_DM) * (1.0 + 1e-9) + 1e-12)
+      << "at the end of the fade only the passivity damping may be left; hand speed " << norm(s[a - 1].v_DM) << " m/s";
   for (std::size_t k = a; k <= b; ++k) {
     EXPECT_EQ(runtime::to_vec3(s[k].f_DM), Vec3::Zero()) << k;
     EXPECT_EQ(s[k].p_ST_cmd, s[a - 1].p_ST_cmd) << "the stage is held, tick " << k;
