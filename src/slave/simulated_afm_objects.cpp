@@ -98,11 +98,7 @@ void SimulatedAfm::solve_object_contact(double h) noexcept {
     // stiffness -df/dg in series with the cantilever's 1 / c_nn.
     object_.load_stiffness = fa.slope < 0.0 ? 1.0 / (cnn + 1.0 / -fa.slope) : 1.0 / cnn;
   }
-  const Vec3 df = f_new - object_.force_S;
-  t.f_T_S += df;
-  t.p_BT_S += C * df;
-  t.p_ST += C * df;
-  object_.force_S = f_new;
+  apply_object_force(f_new);
   if (c.object != objects::kNoObject) push_object(c, h);
 }
 
@@ -171,10 +167,16 @@ void SimulatedAfm::push_object(const objects::ObjectContact& c, double h) noexce
   const double cn = moved.normal_S.dot(C * moved.normal_S);
   const ForceAt fa = contact.settle(g0, cn, object_.contact, object_.warm_start, object_.counters);
   const Vec3 f_new = fa.f * moved.normal_S;
-  const Vec3 df = f_new - object_.force_S;
-  t.f_T_S += df;
-  t.p_BT_S += C * df;
-  t.p_ST += C * df;
+  apply_object_force(f_new);
+}
+
+void SimulatedAfm::apply_object_force(const Vec3& f_new) noexcept {
+  // The tip deflects by the change of the object's force, through the compliance.
+  TipInteractionOutput& t = tip_.output;
+  const Vec3 u = interaction_.compliance() * (f_new - object_.force_S);
+  t.f_T_S += f_new - object_.force_S;
+  t.p_BT_S += u;
+  t.p_ST += u;
   object_.force_S = f_new;
 }
 

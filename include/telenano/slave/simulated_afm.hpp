@@ -169,6 +169,8 @@ class SimulatedAfm final : public Slave {
   void substep(double h) noexcept;
   void solve_object_contact(double h) noexcept;
   void push_object(const objects::ObjectContact& contact, double h) noexcept;
+  // Makes f_new [N] the object's force on the tip, the deflection following.
+  void apply_object_force(const Vec3& f_new) noexcept;
   double attached_gap_for(const AdhesiveContact& contact, double target, double start, bool meniscus) const noexcept;
   std::size_t object_model(std::uint16_t material, double radius) const noexcept;
 
