@@ -16,12 +16,7 @@ void write_push_frame(const runtime::TeleopStack& stack, const objects::ObjectWo
                       const RenderParams& size, const std::filesystem::path& png) {
   objects::Scene now;
   for (const objects::ObjectState& o : world.objects()) {
-    const std::string material(physics::materials()[o.material].name);
-    if (o.kind == objects::ObjectKind::kSphere) {
-      now.spheres.push_back({o.end0_S, o.radius, material});
-    } else {
-      now.rods.push_back({o.end0_S, o.end1_S, o.radius, material});
-    }
+    objects::add_object(now, o.kind, o.end0_S, o.end1_S, o.radius, std::string(physics::materials()[o.material].name));
   }
   viewer::Scene scene;
   scene.view = viewer::ViewMode::kImage2d;

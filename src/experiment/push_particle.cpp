@@ -66,8 +66,11 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   check(pp);
   runtime::StackConfig sc = config.stack;
   // The particle first, then the configuration's own objects, if any.
-  objects::Scene scene = sc.objects_file.empty() ? sc.objects : objects::load_scene(sc.objects_file);
-  scene.spheres.insert(scene.spheres.begin(), objects::Sphere{Vec3(pp.x, pp.y, 0.0), pp.radius, pp.material});
+  const objects::Scene own = sc.objects_file.empty() ? sc.objects : objects::load_scene(sc.objects_file);
+  objects::Scene scene;
+  scene.spheres.push_back(objects::Sphere{Vec3(pp.x, pp.y, 0.0), pp.radius, pp.material});
+  scene.spheres.insert(scene.spheres.end(), own.spheres.begin(), own.spheres.end());
+  scene.rods = own.rods;
   sc.objects_file.clear();
   sc.objects = scene;
 

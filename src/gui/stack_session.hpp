@@ -37,12 +37,9 @@ class StackSession final : public GuiSession {
     objects::Scene scene;
     for (const runtime::ObjectRecord& r : states_) {
       if (r.present == 0) continue;
-      const std::string material(physics::materials()[r.material].name);
-      if (r.kind == 0) {
-        scene.spheres.push_back({runtime::to_vec3(r.end0_S), r.radius, material});
-      } else {
-        scene.rods.push_back({runtime::to_vec3(r.end0_S), runtime::to_vec3(r.end1_S), r.radius, material});
-      }
+      objects::add_object(scene, r.kind == 0 ? objects::ObjectKind::kSphere : objects::ObjectKind::kRod,
+                          runtime::to_vec3(r.end0_S), runtime::to_vec3(r.end1_S), r.radius,
+                          std::string(physics::materials()[r.material].name));
     }
     return scene;
   }

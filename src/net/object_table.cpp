@@ -45,11 +45,8 @@ bool ObjectTable::apply(const ObjectStateMessage& m) {
 objects::Scene ObjectTable::scene() const {
   objects::Scene s;
   for (const auto& [id, m] : objects_) {
-    if (m.kind == ObjectKind::kSphere) {
-      s.spheres.push_back({m.end0_S, m.radius, m.material});
-    } else {
-      s.rods.push_back({m.end0_S, m.end1_S, m.radius, m.material});
-    }
+    objects::add_object(s, m.kind == ObjectKind::kSphere ? objects::ObjectKind::kSphere : objects::ObjectKind::kRod,
+                        m.end0_S, m.end1_S, m.radius, m.material);
   }
   return s;
 }

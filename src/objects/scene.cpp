@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
+#include "segment_geometry.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/physics/materials.hpp"
 #include "telenano/surface/sampling.hpp"
@@ -68,25 +70,8 @@ double resting_centre_z(const surface::HeightMap& m, double x, double y, double 
 // segment of length 0): the parameters s of p and t of q that minimise
 // |p(s) - q(t)|, each clamped to [0, 1] in turn.
 double segment_distance(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept {
-  const Vec3 u = p1 - p0, v = q1 - q0, w = p0 - q0;
-  const double a = u.squaredNorm(), b = u.dot(v), c = v.squaredNorm(), d = u.dot(w), e = v.dot(w);
-  double s = 0.0, t = 0.0;
-  if (a == 0.0 && c == 0.0) return w.norm();
-  if (a == 0.0) {
-    t = std::clamp(e / c, 0.0, 1.0);
-  } else if (c == 0.0) {
-    s = std::clamp(-d / a, 0.0, 1.0);
-  } else {
-    // Parallel segments (denom ~ 0): any s will do; start from s = 0.
-    const double denom = a * c - b * b;
-    if (denom > 1e-12 * a * c) s = std::clamp((b * e - c * d) / denom, 0.0, 1.0);
-    t = (b * s + e) / c;
-    if (t < 0.0 || t > 1.0) {
-      t = std::clamp(t, 0.0, 1.0);
-      s = std::clamp((b * t - d) / a, 0.0, 1.0);
-    }
-  }
-  return (w + s * u - t * v).norm();
+  const geometry::SegmentPair cp = geometry::closest_between_segments(p0, p1, q0, q1);
+  return (cp.q - cp.p).norm();
 }
 
 struct Body {
@@ -99,6 +84,15 @@ struct Body {
 
 std::string object_name(std::string_view kind, std::size_t index, std::size_t count) {
   return fmt::format("{} {} of {}", kind, index + 1, count);
+}
+
+void add_object(Scene& scene, ObjectKind kind, const Vec3& end0_S, const Vec3& end1_S, double radius,
+                std::string material) {
+  if (kind == ObjectKind::kSphere) {
+    scene.spheres.push_back({end0_S, radius, std::move(material)});
+  } else {
+    scene.rods.push_back({end0_S, end1_S, radius, std::move(material)});
+  }
 }
 
 SceneArea area_of(const surface::HeightMap& m) noexcept { return {0.0, m.xreal, 0.0, m.yreal}; }

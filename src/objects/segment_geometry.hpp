@@ -23,7 +23,7 @@ struct SegmentPair {
 };
 
 // The closest points of segments p0..p1 and q0..q1: the parameters clamped
-// to [0, 1] in turn (as scene.cpp's overlap check).
+// to [0, 1] in turn (parallel segments: any s will do; it starts from s = 0).
 inline SegmentPair closest_between_segments(const Vec3& p0, const Vec3& p1, const Vec3& q0, const Vec3& q1) noexcept {
   const Vec3 u = p1 - p0, v = q1 - q0, w = p0 - q0;
   const double a = u.squaredNorm(), b = u.dot(v), c = v.squaredNorm(), d = u.dot(w), e = v.dot(w);

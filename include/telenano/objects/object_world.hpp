@@ -24,8 +24,6 @@
 
 namespace telenano::objects {
 
-enum class ObjectKind : std::uint8_t { kSphere = 0, kRod = 1 };
-
 inline constexpr std::uint32_t kNoObject = 0xffffffffu;
 
 struct ObjectWorldParameters {

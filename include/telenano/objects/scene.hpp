@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,6 +31,8 @@ struct Rod {
   double length() const noexcept { return (end1_S - end0_S).norm(); }
 };
 
+enum class ObjectKind : std::uint8_t { kSphere = 0, kRod = 1 };
+
 struct Scene {
   std::vector<Sphere> spheres;
   std::vector<Rod> rods;
@@ -37,6 +40,11 @@ struct Scene {
   std::size_t size() const noexcept { return spheres.size() + rods.size(); }
   bool empty() const noexcept { return size() == 0; }
 };
+
+// Appends a sphere (centre end0_S) or a rod (axis end0_S..end1_S) [m]: how a
+// scene is built again from live states, records or messages.
+void add_object(Scene& scene, ObjectKind kind, const Vec3& end0_S, const Vec3& end1_S, double radius,
+                std::string material);
 
 // The area objects may lie in, frame S [m]: a scan covers [0, xreal] x [0, yreal].
 struct SceneArea {
