@@ -128,51 +128,49 @@ void Recorder::run() {
   drain();  // whatever was pushed before stop() (also when stop() came before the first wait)
 }
 
+namespace {
+
+// Pops up to `limit` records of `ring` into `buffer` (writer thread); returns how many.
+template <class Ring, class Record>
+std::size_t pop_into(Ring& ring, std::vector<Record>& buffer, std::size_t limit) {
+  std::size_t n = 0;
+  while (n < limit && ring.pop(buffer[n])) ++n;
+  return n;
+}
+
+}  // namespace
+
 void Recorder::drain() {
   if (!error_.empty() || fd_ < 0) return;
   try {
+    // One block of n records, numbered on from what `written` counts.
+    const auto write = [this](recfmt::BlockKind kind, std::atomic<std::uint64_t>& written, const void* records,
+                              std::size_t n, std::size_t record_size) {
+      if (n == 0) return;
+      const std::uint64_t first = written.load(std::memory_order_relaxed);
+      write_block(static_cast<std::uint32_t>(kind), first, records, n, record_size);
+      written.store(first + n, std::memory_order_relaxed);
+    };
     // Samples first, so that an event never refers to a tick not yet on disk.
-    std::size_t n = 0;
-    while (n < sample_buffer_.size() && samples_.pop(sample_buffer_[n])) ++n;
-    if (n > 0) {
-      const std::uint64_t first = samples_written_.load(std::memory_order_relaxed);
-      write_block(static_cast<std::uint32_t>(recfmt::BlockKind::kSamples), first, sample_buffer_.data(), n,
-                  sizeof(LoopSample));
-      samples_written_.store(first + n, std::memory_order_relaxed);
-    }
+    const std::size_t n = pop_into(samples_, sample_buffer_, sample_buffer_.size());
+    write(recfmt::BlockKind::kSamples, samples_written_, sample_buffer_.data(), n, sizeof(LoopSample));
     // Object records before the events, which may report their loss.
-    std::size_t k = 0;
-    while (k < object_buffer_.size() && objects_.pop(object_buffer_[k])) ++k;
-    if (k > 0) {
-      const std::uint64_t first = objects_written_.load(std::memory_order_relaxed);
-      write_block(static_cast<std::uint32_t>(recfmt::BlockKind::kObjects), first, object_buffer_.data(), k,
-                  sizeof(ObjectRecord));
-      objects_written_.store(first + k, std::memory_order_relaxed);
-    }
-    std::size_t m = 0;
-    while (m + 2 < event_buffer_.size() && events_.pop(event_buffer_[m])) ++m;
-    const std::uint64_t dropped = dropped_samples_.load(std::memory_order_relaxed);
-    if (dropped != dropped_reported_) {
-      const double t = n > 0 ? sample_buffer_[n - 1].t : 0.0;
-      const std::uint64_t tick = n > 0 ? sample_buffer_[n - 1].tick : 0;
-      event_buffer_[m++] = make_event(t, tick, EventCode::kSamplesDropped,
-                                      static_cast<double>(dropped - dropped_reported_), "sample ring full");
-      dropped_reported_ = dropped;
-    }
-    const std::uint64_t lost = dropped_objects_.load(std::memory_order_relaxed);
-    if (lost != dropped_objects_reported_) {
-      const double t = n > 0 ? sample_buffer_[n - 1].t : 0.0;
-      const std::uint64_t tick = n > 0 ? sample_buffer_[n - 1].tick : 0;
-      event_buffer_[m++] = make_event(t, tick, EventCode::kObjectsDropped,
-                                      static_cast<double>(lost - dropped_objects_reported_), "object ring full");
-      dropped_objects_reported_ = lost;
-    }
-    if (m > 0) {
-      const std::uint64_t first = events_written_.load(std::memory_order_relaxed);
-      write_block(static_cast<std::uint32_t>(recfmt::BlockKind::kEvents), first, event_buffer_.data(), m,
-                  sizeof(EventRecord));
-      events_written_.store(first + m, std::memory_order_relaxed);
-    }
+    const std::size_t k = pop_into(objects_, object_buffer_, object_buffer_.size());
+    write(recfmt::BlockKind::kObjects, objects_written_, object_buffer_.data(), k, sizeof(ObjectRecord));
+    // Two places are kept for the loss reports.
+    std::size_t m = pop_into(events_, event_buffer_, event_buffer_.size() - 2);
+    const double t = n > 0 ? sample_buffer_[n - 1].t : 0.0;
+    const std::uint64_t tick = n > 0 ? sample_buffer_[n - 1].tick : 0;
+    const auto report_loss = [&](const std::atomic<std::uint64_t>& lost, std::uint64_t& reported, EventCode code,
+                                 const char* text) {
+      const std::uint64_t now = lost.load(std::memory_order_relaxed);
+      if (now == reported) return;
+      event_buffer_[m++] = make_event(t, tick, code, static_cast<double>(now - reported), text);
+      reported = now;
+    };
+    report_loss(dropped_samples_, dropped_reported_, EventCode::kSamplesDropped, "sample ring full");
+    report_loss(dropped_objects_, dropped_objects_reported_, EventCode::kObjectsDropped, "object ring full");
+    write(recfmt::BlockKind::kEvents, events_written_, event_buffer_.data(), m, sizeof(EventRecord));
   } catch (const std::exception& e) {
     error_ = e.what();
   }
