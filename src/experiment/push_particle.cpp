@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "push_fields.hpp"
 #include "push_frame.hpp"
 #include "recorded_run.hpp"
 #include "telenano/core/error.hpp"
@@ -47,15 +48,8 @@ BreakAwayPrediction predict_break_away(const objects::ObjectState& o, const obje
 namespace {
 
 void check(const PushParticleParams& p) {
-  require_positive("push_particle.radius", p.radius);
-  require_positive("push_particle.apex_height", p.apex_height);
-  require_positive("push_particle.gap", p.gap);
-  require_positive("push_particle.push", p.push);
-  require_positive("push_particle.speed", p.speed);
-  require_non_negative("push_particle.hold", p.hold);
+  check_push_fields("push_particle", {p.radius, p.apex_height, p.gap, p.push, p.speed, p.hold}, "the sphere");
   if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw InvalidParameter("push_particle.x", p.x, "must be finite");
-  if (!(p.apex_height < 2.0 * p.radius))
-    throw InvalidParameter("push_particle.apex_height", p.apex_height, "must be below the sphere's top (2 radius)");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "push_fields.hpp"
 #include "push_frame.hpp"
 #include "recorded_run.hpp"
 #include "telenano/core/error.hpp"
@@ -15,16 +16,9 @@ namespace {
 
 void check(const PushRodParams& p) {
   require_positive("push_rod.length", p.length);
-  require_positive("push_rod.radius", p.radius);
-  require_positive("push_rod.apex_height", p.apex_height);
-  require_positive("push_rod.gap", p.gap);
-  require_positive("push_rod.push", p.push);
-  require_positive("push_rod.speed", p.speed);
-  require_non_negative("push_rod.hold", p.hold);
+  check_push_fields("push_rod", {p.radius, p.apex_height, p.gap, p.push, p.speed, p.hold}, "the rod");
   if (!(p.end_arm >= 0.0 && p.end_arm < 0.5))
     throw InvalidParameter("push_rod.end_arm", p.end_arm, "must be in [0, 0.5): the push's arm / the rod's length");
-  if (!(p.apex_height < 2.0 * p.radius))
-    throw InvalidParameter("push_rod.apex_height", p.apex_height, "must be below the rod's top (2 radius)");
 }
 
 // The rod's axis angle in the x-y plane [rad].
