@@ -123,17 +123,20 @@ void run_experiment(const ExperimentOptions& o) {
            {"max_bending_strain", r.max_bending_strain},
            {"broken", r.broken},
            {"pieces", r.pieces},
+           {"end_peak_force_N", r.end_peak_force_N},
            {"predicted_rotation_load_N", r.predicted_rotation_load_N},
+           {"predicted_chain_rotation_load_N", r.predicted_chain_rotation_load_N},
            {"predicted_end_strain", r.predicted_end_strain},
            {"predicted_middle_strain", r.predicted_middle_strain},
            {"breaking_strain", r.breaking_strain}};
     if (!o.json)
       std::cout << fmt::format(
-          "push-rod: the end push turned it {:.1f} deg (predicted threshold {:.1f} nN, strain {:.2f} %); the middle "
-          "push bent it to {:.2f} % (predicted {:.2f} % at its threshold, breaks at {:.2f} %): {}, {} piece(s)\n",
-          r.rotation_deg, 1e9 * r.predicted_rotation_load_N, 100.0 * r.predicted_end_strain,
-          100.0 * r.max_bending_strain, 100.0 * r.predicted_middle_strain, 100.0 * r.breaking_strain,
-          r.broken ? "broken" : "whole", r.pieces);
+          "push-rod: the end push turned it {:.1f} deg at {:.1f} nN (the bending tube's statics {:.1f} nN, a rigid "
+          "rod's {:.1f} nN, strain {:.2f} %); the middle push bent it to {:.2f} % (a rigid rod {:.2f} % at its "
+          "threshold, breaks at {:.2f} %): {}, {} piece(s)\n",
+          r.rotation_deg, 1e9 * r.end_peak_force_N, 1e9 * r.predicted_chain_rotation_load_N,
+          1e9 * r.predicted_rotation_load_N, 100.0 * r.predicted_end_strain, 100.0 * r.max_bending_strain,
+          100.0 * r.predicted_middle_strain, 100.0 * r.breaking_strain, r.broken ? "broken" : "whole", r.pieces);
   } else if (o.name == "deform-sequence") {
     const auto r = experiment::run_deform_sequence(cfg, {}, out, true, progress_bar(o.name));
     nlohmann::json frames = nlohmann::json::array();

@@ -248,6 +248,7 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
                         {"default_friction", &ow.default_friction},
                         {"kinetic_fraction", &ow.kinetic_fraction},
                         {"max_step", &ow.max_step},
+                        {"rod_segment_length", &ow.rod_segment_length},
                         {"search_range", &ow.search_range}});
   r.integer("objects", "rod_piece_capacity", ow.rod_piece_capacity);
 

@@ -16,7 +16,8 @@ void write_push_frame(const runtime::TeleopStack& stack, const objects::ObjectWo
                       const RenderParams& size, const std::filesystem::path& png) {
   objects::Scene now;
   for (const objects::ObjectState& o : world.objects()) {
-    objects::add_object(now, o.kind, o.end0_S, o.end1_S, o.radius, std::string(physics::materials()[o.material].name));
+    objects::add_object(now, o.kind, o.end0_S, o.end1_S, o.radius, std::string(physics::materials()[o.material].name),
+                        o.chain_prev != objects::kNoObject);
   }
   viewer::Scene scene;
   scene.view = viewer::ViewMode::kImage2d;

@@ -21,16 +21,45 @@ void check(const PushRodParams& p) {
     throw InvalidParameter("push_rod.end_arm", p.end_arm, "must be in [0, 0.5): the push's arm / the rod's length");
 }
 
-// The rod's axis angle in the x-y plane [rad].
-double axis_angle(const objects::ObjectState& o) {
-  const Vec3 a = o.end1_S - o.end0_S;
+// The tube's chord angle in the x-y plane [rad]: from its first segment's
+// free end to its last segment's (the rod is the world's only object).
+double axis_angle(const objects::ObjectWorld& w) {
+  const Vec3 a = w.object(w.size() - 1).end1_S - w.object(0).end0_S;
   return std::atan2(a.y(), a.x());
+}
+
+// How many pieces the tube is in: its chains' first segments (a rigid rod's
+// pieces each count too).
+std::size_t pieces_of(const objects::ObjectWorld& w) {
+  std::size_t n = 0;
+  for (const objects::ObjectState& o : w.objects()) n += o.chain_prev == objects::kNoObject ? 1 : 0;
+  return n;
+}
+
+// The chain's own statics for a push at axis point q along +y: the world
+// alone (no cantilever, no contact law), the tip carried on 1 nm at a time
+// for `push`, the most load the tube holds at the tip on the way [N].
+double statics_peak_load(const objects::Scene& rested, const surface::HeightMap& scan,
+                         const objects::ObjectWorldParameters& params, const Vec3& q, double push) {
+  objects::ObjectWorld w(rested, scan, params);
+  const Vec3 far(0.0, 1e-3, 0.0);  // a load far past any threshold [N]: the travel is given
+  const double reach = params.tip_radius + rested.rods[0].radius;
+  double peak = 0.0;
+  for (double moved = 0.0; moved < push; moved += 1e-9) {
+    const Vec3 tip = q + Vec3(0.0, moved - reach, 0.0);
+    const objects::ObjectContact c = w.contact_near(tip);
+    if (c.object == objects::kNoObject) continue;
+    peak = std::max(peak, w.assess(c.object, far, tip).threshold);
+    w.push_by(c.object, far, tip, 1e-9);
+  }
+  return peak;
 }
 
 struct Stage {
   std::vector<TraceRow> trace;
   double rotation = 0.0;  // [rad]
   double peak_strain = 0.0;
+  double statics_load = 0.0;  // statics_peak_load [N]
   std::size_t pieces = 1;
   bool broken = false;
   objects::ObjectState start;  // the rod at rest, as the world derived it
@@ -55,6 +84,8 @@ Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem:
   const double dz = bottom + pr.apex_height + Rt - q.z();
   const double reach = Rt + pr.radius + pr.gap;
   const double dy = std::sqrt(std::max(0.0, reach * reach - dz * dz));
+  Stage st;
+  st.statics_load = statics_peak_load(rested, scan, sc.object_world, q, pr.push);
   sc.start = runtime::StartPoint::kGiven;
   sc.start_xyz = Vec3(q.x(), q.y() - dy, bottom + pr.apex_height);
   sc.device = "scripted";
@@ -66,17 +97,16 @@ Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem:
                   {2.0 * pr.hold + t_push, along, master::kButtonDeadman}};
   runtime::TeleopStack stack(sc);
   const objects::ObjectWorld& world = *stack.object_world();
-  Stage st;
   st.start = world.object(0);
-  const double angle0 = axis_angle(world.object(0));
+  const double angle0 = axis_angle(world);
   const Vec3 view = q + Vec3(0.0, 0.5 * pr.push, 0.0);
   if (!out.empty())
     write_push_frame(stack, world, sc.start_xyz, Vec3::Zero(), view, {}, config.render,
                      out / (std::string(name) + "_before.png"));
   st.trace = run_recorded(stack, ticks_for(2.0 * pr.hold + t_push, sc.session.rate_hz), {}, progress);
-  st.rotation = axis_angle(world.object(0)) - angle0;
+  st.rotation = axis_angle(world) - angle0;
   for (const objects::ObjectState& o : world.objects()) st.peak_strain = std::max(st.peak_strain, o.peak_strain);
-  st.pieces = world.size();
+  st.pieces = pieces_of(world);
   st.broken = world.counters().breaks > 0;
   if (!out.empty()) {
     write_trace_csv(st.trace, out / (std::string(name) + "_trace.csv"), true);
@@ -117,6 +147,7 @@ PushRodResult run_push_rod(const ExperimentConfig& config, const std::filesystem
   const double L = pr.length, e = pr.end_arm * L;
   r.predicted_rotation_load_N = objects::rod_rotation_threshold(f, L, e);
   r.predicted_translation_load_N = f * L;
+  r.predicted_chain_rotation_load_N = end.statics_load;
   r.predicted_end_strain =
       objects::rod_push_peak_strain(r.predicted_rotation_load_N, L, e, o.radius, o.youngs_modulus, o.second_moment);
   r.predicted_middle_strain =
@@ -130,6 +161,7 @@ PushRodResult run_push_rod(const ExperimentConfig& config, const std::filesystem
                 {"broken", r.broken},
                 {"pieces", r.pieces},
                 {"predicted_rotation_load_N", r.predicted_rotation_load_N},
+                {"predicted_chain_rotation_load_N", r.predicted_chain_rotation_load_N},
                 {"predicted_translation_load_N", r.predicted_translation_load_N},
                 {"predicted_end_strain", r.predicted_end_strain},
                 {"predicted_middle_strain", r.predicted_middle_strain},

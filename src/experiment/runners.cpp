@@ -102,7 +102,8 @@ RunOutcome push_rod(const fs::path& config, const fs::path& out, const std::func
   RunOutcome o;
   o.summary = {{"end push: turned", r.rotation_deg, "deg"},
                {"end push: peak force", r.end_peak_force_N, "N"},
-               {"predicted turning load", r.predicted_rotation_load_N, "N"},
+               {"predicted turning load (bending tube)", r.predicted_chain_rotation_load_N, "N"},
+               {"predicted turning load (rigid rod)", r.predicted_rotation_load_N, "N"},
                {"middle push: peak strain", r.max_bending_strain, ""},
                {"breaking strain", r.breaking_strain, ""},
                {"pieces", static_cast<double>(r.pieces), ""}};

@@ -1,12 +1,25 @@
 #include "telenano/gui/object_editor.hpp"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "telenano/objects/scene_file.hpp"
 
 namespace telenano::gui {
+namespace {
+
+// The joined rods (one bending tube) that rod k is part of: [first, last].
+std::pair<std::size_t, std::size_t> tube_of(const std::vector<objects::Rod>& rods, std::size_t k) noexcept {
+  std::size_t first = k, last = k;
+  while (first > 0 && rods[first].joined) --first;
+  while (last + 1 < rods.size() && rods[last + 1].joined) ++last;
+  return {first, last};
+}
+
+}  // namespace
 
 void ObjectEditor::reset(const objects::Scene& scene) {
   scene_ = scene;
@@ -35,8 +48,8 @@ std::optional<Vec3> ObjectEditor::selected_centre() const noexcept {
   if (!selected_) return std::nullopt;
   const std::size_t i = *selected_, n = scene_.spheres.size();
   if (i < n) return scene_.spheres[i].centre_S;
-  const objects::Rod& r = scene_.rods[i - n];
-  return 0.5 * (r.end0_S + r.end1_S);
+  const auto [first, last] = tube_of(scene_.rods, i - n);
+  return 0.5 * (scene_.rods[first].end0_S + scene_.rods[last].end1_S);
 }
 
 bool ObjectEditor::move_selected_to(double x, double y) noexcept {
@@ -47,10 +60,13 @@ bool ObjectEditor::move_selected_to(double x, double y) noexcept {
     scene_.spheres[i].centre_S.y() = y;
     return true;
   }
-  objects::Rod& r = scene_.rods[i - n];
-  const Vec3 shift = Vec3(x, y, 0.0) - 0.5 * (r.end0_S + r.end1_S);
-  r.end0_S.head<2>() += shift.head<2>();
-  r.end1_S.head<2>() += shift.head<2>();
+  // A rod moves with the rods joined to it: the whole tube.
+  const auto [first, last] = tube_of(scene_.rods, i - n);
+  const Vec3 shift = Vec3(x, y, 0.0) - 0.5 * (scene_.rods[first].end0_S + scene_.rods[last].end1_S);
+  for (std::size_t k = first; k <= last; ++k) {
+    scene_.rods[k].end0_S.head<2>() += shift.head<2>();
+    scene_.rods[k].end1_S.head<2>() += shift.head<2>();
+  }
   return true;
 }
 
@@ -60,7 +76,10 @@ bool ObjectEditor::remove_selected() {
   if (i < n) {
     scene_.spheres.erase(scene_.spheres.begin() + static_cast<std::ptrdiff_t>(i));
   } else {
-    scene_.rods.erase(scene_.rods.begin() + static_cast<std::ptrdiff_t>(i - n));
+    // The whole tube goes, its joined rods with it.
+    const auto [first, last] = tube_of(scene_.rods, i - n);
+    scene_.rods.erase(scene_.rods.begin() + static_cast<std::ptrdiff_t>(first),
+                      scene_.rods.begin() + static_cast<std::ptrdiff_t>(last + 1));
   }
   selected_.reset();
   return true;
@@ -76,9 +95,9 @@ std::string ObjectEditor::describe(std::size_t index) const {
   if (index >= scene_.size()) return {};
   const objects::Rod& r = scene_.rods[index - n];
   const Vec3 c = 0.5 * (r.end0_S + r.end1_S);
-  return fmt::format("{}, {}, r {:.1f} nm, {:.1f} nm long at ({:.1f}, {:.1f}) nm",
+  return fmt::format("{}, {}, r {:.1f} nm, {:.1f} nm long at ({:.1f}, {:.1f}) nm{}",
                      objects::object_name("rod", index - n, scene_.rods.size()), r.material, 1e9 * r.radius,
-                     1e9 * r.length(), 1e9 * c.x(), 1e9 * c.y());
+                     1e9 * r.length(), 1e9 * c.x(), 1e9 * c.y(), r.joined ? ", joined to the rod before" : "");
 }
 
 void ObjectEditor::save(const std::filesystem::path& path) const { objects::write_scene(path, scene_); }

@@ -39,7 +39,7 @@ class StackSession final : public GuiSession {
       if (r.present == 0) continue;
       objects::add_object(scene, r.kind == 0 ? objects::ObjectKind::kSphere : objects::ObjectKind::kRod,
                           runtime::to_vec3(r.end0_S), runtime::to_vec3(r.end1_S), r.radius,
-                          std::string(physics::materials()[r.material].name));
+                          std::string(physics::materials()[r.material].name), r.joined != 0);
     }
     return scene;
   }

@@ -9,10 +9,6 @@
 namespace telenano::objects {
 namespace {
 
-// A rod pushed within this fraction of its length from its centre
-// translates (A.3, bent) rather than turning about a pivot (A.2) [-].
-constexpr double kCentralPushFraction = 0.05;
-
 // How far the pushed point moves so that the lateral load falls from `load`
 // to `target` [m]: the normal load falls by load_stiffness per metre along
 // the contact normal, its lateral part by load_stiffness n_xy^2 per metre of
@@ -61,6 +57,8 @@ const PushReport& ObjectWorld::respond(std::uint32_t object, const Vec3& force_o
       reindex(object);
       separate_from(object, force_on_object_S);
     }
+  } else if (objects_[object].chained()) {
+    push_chain(object, force_on_object_S, tip_centre_S, how);
   } else {
     push_rod(object, force_on_object_S, tip_centre_S, how);
   }
@@ -240,8 +238,10 @@ void ObjectWorld::separate_from(std::uint32_t id, const Vec3& push_dir) noexcept
     const Vec3 ca = A.centre_S();
     // Collect first: moving an object relinks the grid's lists.
     near_.clear();
+    // (a rod's own segments share their joints: they touch by design)
     grid_.for_each_near(ca.x(), ca.y(), 0.5 * A.length() + A.radius + max_reach_, [&](std::uint32_t b) {
-      if (b != a && near_.size() < near_.capacity()) near_.push_back(b);
+      const bool same_rod = A.chain != kNoObject && objects_[b].chain == A.chain;
+      if (b != a && !same_rod && near_.size() < near_.capacity()) near_.push_back(b);
     });
     for (const std::uint32_t b : near_) {
       ObjectState& B = objects_[b];
@@ -257,7 +257,12 @@ void ObjectWorld::separate_from(std::uint32_t id, const Vec3& push_dir) noexcept
         const bool along = l > 1e-6 * dist;
         // d|d|/d(lateral) = l / dist: the lateral move that removes the depth to first order.
         const double move = std::min(depth * (along ? dist / l : 1.0), A.radius + B.radius);
-        shift(B, (along ? Vec3(lat / l) : fallback) * move);
+        const Vec3 by = (along ? Vec3(lat / l) : fallback) * move;
+        if (B.chained()) {
+          shift_chain(b, by);  // a pushed tube moves whole, its joints kept
+        } else {
+          shift(B, by);
+        }
         moved = true;
       }
       if (!moved) continue;

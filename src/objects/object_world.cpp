@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
+#include "rod_chain.hpp"
 #include "segment_geometry.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/validate.hpp"
@@ -17,6 +20,14 @@ namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2]
 // Overlap resolution work list per push [-]: a chain longer than this stops (counted).
 constexpr std::size_t kChainCapacity = 256;
+// Most segments a rod chain has [-] (rod_chain.hpp).
+constexpr std::size_t kMaxSegments = chain::kMaxSegments;
+
+// How many segments a rod of length L [m] becomes.
+std::size_t segments_for(double L, const ObjectWorldParameters& p) noexcept {
+  if (!(p.rod_segment_length > 0.0)) return 1;
+  return std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(L / p.rod_segment_length - 1e-9)), 1, kMaxSegments);
+}
 
 std::uint16_t material_index(const std::string& name, const std::string& what) {
   const auto all = physics::materials();
@@ -41,6 +52,7 @@ const ObjectWorldParameters& checked_world(const ObjectWorldParameters& p) {
   }
   require_positive("max_step", p.max_step);
   require_positive("search_range", p.search_range);
+  require_non_negative("rod_segment_length", p.rod_segment_length);
   return p;
 }
 
@@ -73,7 +85,9 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
     : p_(checked_world(params)), map_(&substrate), area_(area_of(substrate)) {
   const physics::Material& sub = physics::materials()[material_index(p_.substrate_material, "substrate_material")];
   (void)material_index(p_.tip_material, "tip_material");
-  objects_.reserve(rested.size() + (rested.rods.empty() ? 0 : p_.rod_piece_capacity));
+  std::size_t segments = 0;
+  for (const Rod& r : rested.rods) segments += segments_for(r.length(), p_);
+  objects_.reserve(rested.spheres.size() + segments + (rested.rods.empty() ? 0 : p_.rod_piece_capacity));
   const auto all = physics::materials();
   for (std::size_t i = 0; i < rested.spheres.size(); ++i) {
     const Sphere& s = rested.spheres[i];
@@ -86,17 +100,47 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
     derive(o, all[o.material], sub, p_);
     objects_.push_back(o);
   }
+  std::size_t chain_length = 0;  // segments in the chain being built
   for (std::size_t i = 0; i < rested.rods.size(); ++i) {
     const Rod& r = rested.rods[i];
     const std::string name = object_name("rod", i, rested.rods.size()) + ": material";
     ObjectState o;
     o.kind = ObjectKind::kRod;
-    o.end0_S = r.end0_S;
-    o.end1_S = r.end1_S;
     o.radius = require_positive(object_name("rod", i, rested.rods.size()) + ": radius", r.radius);
     o.material = material_index(r.material, name);
     derive(o, all[o.material], sub, p_);
-    objects_.push_back(o);
+    // A chain of n equal segments, each joined to the next (n = 1: rigid),
+    // and to the rod before when the scene joins them (a saved bent tube).
+    // (rods the scene joins are the chain's segments already: one each)
+    const bool joined = r.joined && i > 0;
+    const bool in_chain = joined || (i + 1 < rested.rods.size() && rested.rods[i + 1].joined);
+    const std::size_t n = in_chain ? 1 : segments_for(r.length(), p_);
+    const auto first = static_cast<std::uint32_t>(objects_.size());
+    const std::uint32_t before = joined ? first - 1 : kNoObject;
+    if (joined) {
+      ObjectState& b = objects_[before];
+      if (b.chain == kNoObject) b.chain = before;
+      b.chain_next = first;
+      chain_length += n;
+    } else {
+      chain_length = n;
+    }
+    if (chain_length > chain::kMaxSegments) {
+      throw InvalidParameter(object_name("rod", i, rested.rods.size()) + ": joined", static_cast<double>(chain_length),
+                             fmt::format("a chain of joined rods has at most {} segments", chain::kMaxSegments));
+    }
+    const std::uint32_t chain_id = joined ? objects_[before].chain : (n > 1 ? first : kNoObject);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double a = static_cast<double>(k) / static_cast<double>(n);
+      const double b = static_cast<double>(k + 1) / static_cast<double>(n);
+      o.end0_S = r.end0_S + a * (r.end1_S - r.end0_S);
+      o.end1_S = r.end0_S + b * (r.end1_S - r.end0_S);
+      o.rest_length = o.length();
+      o.chain_prev = k > 0 ? first + static_cast<std::uint32_t>(k) - 1 : before;
+      o.chain_next = k + 1 < n ? first + static_cast<std::uint32_t>(k) + 1 : kNoObject;
+      o.chain = chain_id;
+      objects_.push_back(o);
+    }
   }
   for (const ObjectState& o : objects_) max_reach_ = std::max(max_reach_, 0.5 * o.length() + o.radius);
   // One cell holds every object whose reference point is within reach of
@@ -106,6 +150,7 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
   for (std::size_t i = 0; i < objects_.size(); ++i) reindex(static_cast<std::uint32_t>(i));
   queue_.reserve(kChainCapacity);
   near_.reserve(objects_.capacity());
+  chain_ids_.reserve(kMaxSegments);
   changed_.reserve(objects_.capacity());
   is_changed_.assign(objects_.capacity(), 0);
 }

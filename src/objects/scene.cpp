@@ -78,6 +78,7 @@ struct Body {
   std::string name;
   Vec3 a, b;  // axis (a == b for a sphere) [m]
   double radius;
+  std::size_t chain;  // joined rods share it (their joints touch by design); spheres: their own
 };
 
 }  // namespace
@@ -87,11 +88,11 @@ std::string object_name(std::string_view kind, std::size_t index, std::size_t co
 }
 
 void add_object(Scene& scene, ObjectKind kind, const Vec3& end0_S, const Vec3& end1_S, double radius,
-                std::string material) {
+                std::string material, bool joined) {
   if (kind == ObjectKind::kSphere) {
     scene.spheres.push_back({end0_S, radius, std::move(material)});
   } else {
-    scene.rods.push_back({end0_S, end1_S, radius, std::move(material)});
+    scene.rods.push_back({end0_S, end1_S, radius, std::move(material), joined && !scene.rods.empty()});
   }
 }
 
@@ -116,6 +117,14 @@ void validate(const Scene& scene, const SceneArea& area, std::string_view where)
       fail(where, name, "x1", r.end1_S.x(),
            fmt::format("the rod must be longer than its diameter, {:g} m", 2 * r.radius));
     check_material(where, name, r.material);
+    if (r.joined) {
+      if (i == 0) fail(where, name, "joined", 1.0, "the first rod has no rod before it to join");
+      const Rod& before = scene.rods[i - 1];
+      if ((before.end1_S - r.end0_S).head<2>().norm() > kJoinTolerance * std::max(length, 1e-12))
+        fail(where, name, "joined", r.end0_S.x(), "x0, y0 must be the end x1, y1 of the rod before it");
+      if (before.radius != r.radius || before.material != r.material)
+        fail(where, name, "joined", r.radius, "a joined rod has the radius and material of the rod before it");
+    }
   }
 }
 
@@ -123,19 +132,22 @@ void rest_on(Scene& scene, const surface::HeightMap& substrate, std::string_view
   substrate.validate("substrate");
   for (Sphere& s : scene.spheres)
     s.centre_S.z() = resting_centre_z(substrate, s.centre_S.x(), s.centre_S.y(), s.radius);
-  for (Rod& r : scene.rods) {
+  for (std::size_t i = 0; i < scene.rods.size(); ++i) {
+    Rod& r = scene.rods[i];
     r.end0_S.z() = resting_centre_z(substrate, r.end0_S.x(), r.end0_S.y(), r.radius);
     r.end1_S.z() = resting_centre_z(substrate, r.end1_S.x(), r.end1_S.y(), r.radius);
+    if (r.joined && i > 0) r.end0_S = scene.rods[i - 1].end1_S;  // one joint, one point
   }
   std::vector<Body> bodies;
   bodies.reserve(scene.size());
   for (std::size_t i = 0; i < scene.spheres.size(); ++i) {
     const Sphere& s = scene.spheres[i];
-    bodies.push_back({object_name("sphere", i, scene.spheres.size()), s.centre_S, s.centre_S, s.radius});
+    bodies.push_back({object_name("sphere", i, scene.spheres.size()), s.centre_S, s.centre_S, s.radius, bodies.size()});
   }
   for (std::size_t i = 0; i < scene.rods.size(); ++i) {
     const Rod& r = scene.rods[i];
-    bodies.push_back({object_name("rod", i, scene.rods.size()), r.end0_S, r.end1_S, r.radius});
+    const std::size_t chain = r.joined && i > 0 ? bodies.back().chain : bodies.size();
+    bodies.push_back({object_name("rod", i, scene.rods.size()), r.end0_S, r.end1_S, r.radius, chain});
   }
   // Pairs sorted by their lowest x, so that each body meets only those whose
   // x extent reaches it.
@@ -148,6 +160,7 @@ void rest_on(Scene& scene, const surface::HeightMap& substrate, std::string_view
     const Body& p = bodies[order[k]];
     for (std::size_t l = k + 1; l < order.size() && x_low(order[l]) <= x_high(order[k]); ++l) {
       const Body& q = bodies[order[l]];
+      if (q.chain == p.chain) continue;
       const double gap = segment_distance(p.a, p.b, q.a, q.b) - p.radius - q.radius;
       if (gap < -kOverlapTolerance * std::min(p.radius, q.radius)) {
         throw InvalidParameter(

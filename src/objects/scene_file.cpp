@@ -61,6 +61,16 @@ class ObjectReader {
     return *v;
   }
 
+  bool flag(std::string_view key, bool fallback) const {
+    const toml::node* n = table_.get(key);
+    if (n == nullptr) return fallback;
+    const auto v = n->value_exact<bool>();
+    if (!v)
+      throw FormatError(file_, kFormat,
+                        fmt::format("{}: {} must be true or false (line {})", object_, key, n->source().begin.line));
+    return *v;
+  }
+
  private:
   std::string_view kind() const { return std::string_view(object_).substr(0, object_.find(' ')); }
 
@@ -118,12 +128,13 @@ Scene parse_scene(std::string_view text, const std::string& name) {
   if (const toml::array* rods = array_of(root, "rod", name)) {
     for (std::size_t i = 0; i < rods->size(); ++i) {
       const ObjectReader r(table_at(*rods, i, name), name, object_name("rod", i, rods->size()));
-      r.only({"x0", "y0", "x1", "y1", "radius", "material"});
+      r.only({"x0", "y0", "x1", "y1", "radius", "material", "joined"});
       Rod o;
       o.end0_S = Vec3(r.number("x0"), r.number("y0"), 0.0);
       o.end1_S = Vec3(r.number("x1"), r.number("y1"), 0.0);
       o.radius = r.number("radius");
       o.material = r.string("material");
+      o.joined = r.flag("joined", false);
       s.rods.push_back(std::move(o));
     }
   }
@@ -164,9 +175,9 @@ std::string format_scene(const Scene& scene) {
   for (const Rod& o : scene.rods) {
     out += fmt::format(
         "\n[[rod]]\nx0 = {}  # end points [m]\ny0 = {}\nx1 = {}\ny1 = {}\nradius = {}  # [m]\n"
-        "material = {}\n",
+        "material = {}\n{}",
         number(o.end0_S.x()), number(o.end0_S.y()), number(o.end1_S.x()), number(o.end1_S.y()), number(o.radius),
-        quoted(o.material));
+        quoted(o.material), o.joined ? "joined = true  # to the rod before: one bent tube\n" : "");
   }
   return out;
 }

@@ -99,7 +99,11 @@ void SimulatedAfm::solve_object_contact(double h) noexcept {
     object_.load_stiffness = fa.slope < 0.0 ? 1.0 / (cnn + 1.0 / -fa.slope) : 1.0 / cnn;
   }
   apply_object_force(f_new);
-  if (c.object != objects::kNoObject) push_object(c, h);
+  if (c.object != objects::kNoObject) {
+    push_object(c, h);
+  } else {
+    world_->settle();  // a rod the tip bent comes to rest
+  }
 }
 
 // The contact force f(g) of the attached pair equals `target` [N] at the

@@ -22,12 +22,16 @@ TEST(PushRod, TheEndPushTurnsItWholeAndTheMiddlePushBreaksIt) {
   ASSERT_GT(r.predicted_middle_strain, r.breaking_strain);
   EXPECT_FALSE(r.end_broken);
   EXPECT_GT(r.rotation_deg, 10.0);
-  // The largest push on the tip is the rotation threshold the notes (A.2) give, with the tip's push down in it.
-  EXPECT_NEAR(r.end_peak_force_N, r.predicted_rotation_load_N, 0.15 * r.predicted_rotation_load_N);
+  // The largest push on the tip is what the bending tube's own statics hold
+  // (the world alone, the tip carried along), with the tip's push down in
+  // the measurement; a flexible tube gives way below the rigid rod's A.2 threshold.
+  EXPECT_NEAR(r.end_peak_force_N, r.predicted_chain_rotation_load_N, 0.15 * r.predicted_chain_rotation_load_N);
+  EXPECT_LT(r.predicted_chain_rotation_load_N, r.predicted_rotation_load_N);
+  EXPECT_GT(r.predicted_chain_rotation_load_N, 0.5 * r.predicted_rotation_load_N);
   EXPECT_TRUE(r.broken);
   EXPECT_EQ(r.pieces, 2u);
   EXPECT_GE(r.max_bending_strain, r.breaking_strain);
-  EXPECT_LT(r.max_bending_strain, r.predicted_middle_strain);  // it broke on the way to its threshold
+  EXPECT_LT(r.max_bending_strain, r.predicted_middle_strain);  // it broke on the way to a rigid rod's threshold
 }
 
 TEST(PushRod, WritesItsFilesAndRefusesBadValuesNamingThem) {

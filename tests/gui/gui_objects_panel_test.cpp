@@ -84,16 +84,27 @@ TEST(GuiObjectsPanel, AScenesObjectsFromTheCommandLineAreShown) {
   std::filesystem::remove(file);
   ASSERT_NE(app.stack(), nullptr) << app.error();
   h.frame(app);
-  ASSERT_EQ(app.scene().objects.size(), 2u);
-  EXPECT_EQ(app.object_editor().count(), 2u);
+  // The view draws what the session has: the sphere and the rod's chain of segments.
+  ASSERT_NE(app.stack()->object_world(), nullptr);
+  ASSERT_EQ(app.scene().objects.size(), app.stack()->object_world()->size());
+  EXPECT_GT(app.scene().objects.size(), 2u);
+  // The panel lists them as the session has them: the rod as its joined segments.
+  const std::size_t n = app.object_editor().count();
+  EXPECT_EQ(n, app.scene().objects.size());
   EXPECT_EQ(app.object_editor().describe(0).rfind("sphere 1 of 1, latex, r 20.0 nm", 0), 0u)
       << app.object_editor().describe(0);
-  // The panel's first edit keeps both objects (the file's scene carries on in memory).
+  EXPECT_NE(app.object_editor().describe(2).find("joined to the rod before"), std::string::npos)
+      << app.object_editor().describe(2);
+  // The panel's first edit keeps every object (the file's scene carries on in
+  // memory); moving one segment moves its whole tube, joints kept.
+  const objects::Scene before = app.object_editor().scene();
   app.object_editor().select(1);
   const Vec3 c = app.object_editor().selected_centre().value();
   ASSERT_TRUE(app.object_editor().move_selected_to(c.x(), c.y() - 5e-9));
+  for (std::size_t k = 0; k < before.rods.size(); ++k)
+    EXPECT_NEAR(app.object_editor().scene().rods[k].end1_S.y(), before.rods[k].end1_S.y() - 5e-9, 1e-15) << k;
   ASSERT_TRUE(app.apply_objects(app.object_editor().scene())) << app.error();
-  EXPECT_EQ(app.stack()->objects().size(), 2u);
+  EXPECT_EQ(app.stack()->objects().size(), n);
   EXPECT_TRUE(app.stack()->config().objects_file.empty());
 }
 

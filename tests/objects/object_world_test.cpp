@@ -14,6 +14,13 @@
 namespace telenano::objects {
 namespace {
 
+// The rigid-rod model (one capsule per rod), which these tests pin.
+ObjectWorldParameters rigid_rods() {
+  ObjectWorldParameters p;
+  p.rod_segment_length = 0.0;
+  return p;
+}
+
 // A flat substrate at z = 0 over 2 um x 2 um, 10 nm pixels.
 surface::HeightMap flat_map() { return surface::make_height_map(200, 200, 2e-6, 2e-6); }
 
@@ -90,7 +97,7 @@ TEST(ObjectWorld, SphereStaysBelowTheThresholdAndRollsPastIt) {
   const surface::HeightMap map = flat_map();
   Scene s;
   s.spheres.push_back(gold(1e-6, 1e-6));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const ObjectState& o = w.object(0);
   EXPECT_NEAR(o.end0_S.z(), 25e-9, 1e-15);
   const double W = std::sqrt(4.0e-19 * 1.9e-19) / (12.0 * std::numbers::pi * 0.165e-9 * 0.165e-9);
@@ -124,7 +131,7 @@ TEST(ObjectWorld, ContactNearIsTheClosestObjectsGeometry) {
   s.spheres.push_back(gold(1e-6, 1e-6));
   s.spheres.push_back(gold(1.2e-6, 1e-6, 10e-9));
   s.rods.push_back(tube(0.4e-6, 0.5e-6, 0.6e-6, 0.5e-6, 5e-9));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const Vec3 tip(1e-6 - 60e-9, 1e-6, 25e-9);
   const ObjectContact c = w.contact_near(tip);
   ASSERT_EQ(c.object, 0u);
@@ -143,7 +150,7 @@ TEST(ObjectWorld, PushedSpherePushesTheRowWithoutInterpenetration) {
   const surface::HeightMap map = flat_map();
   Scene s;
   for (int i = 0; i < 4; ++i) s.spheres.push_back(gold(0.8e-6 + 50e-9 * i, 1e-6));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const double x1 = w.object(1).end0_S.x(), x3 = w.object(3).end0_S.x();
   const Vec3 tip = tip_beside(w.object(0), w.object(0).end0_S, Vec3(-1.0, 0.0, 0.0));
   for (int k = 0; k < 5; ++k) w.push(0, Vec3(50e-9, 0.0, 0.0), tip + Vec3(1e-9 * k, 0.0, 0.0), 1e-6, 1e-3);
@@ -158,7 +165,7 @@ TEST(ObjectWorld, ObjectAtTheScanEdgeStaysInside) {
   const surface::HeightMap map = flat_map();
   Scene s;
   s.spheres.push_back(gold(2e-6 - 2e-9, 1e-6));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const Vec3 tip = tip_beside(w.object(0), w.object(0).end0_S, Vec3(-1.0, 0.0, 0.0));
   for (int k = 0; k < 10; ++k) w.push(0, Vec3(50e-9, 0.0, 0.0), tip, 1e-6, 1e-3);
   EXPECT_LE(w.object(0).end0_S.x(), 2e-6);
@@ -173,7 +180,7 @@ TEST(ObjectWorld, RodPushedOffCentreTurnsAboutThePivot) {
   const surface::HeightMap map = flat_map();
   Scene s;
   s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.55e-6, 0.5e-6, 5e-9));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const ObjectState before = w.object(0);
   const double L = before.length();
   const Vec3 at(0.475e-6 + 0.3 * L, 0.5e-6, 5e-9);
@@ -206,7 +213,7 @@ TEST(ObjectWorld, RodBreaksPastTheBreakingStrainAndCountsExhaustedCapacity) {
   s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.90e-6, 0.5e-6, 5e-9));
   const Scene sc = rested(s, map);
   const Vec3 at(0.65e-6, 0.5e-6, 5e-9), tip = at + Vec3(0.0, -35e-9, 0.0);
-  ObjectWorld w(sc, map, ObjectWorldParameters{});
+  ObjectWorld w(sc, map, rigid_rods());
   const ObjectState& o = w.object(0);
   const double L = o.length();
   const double P_break = 0.063 * 8.0 * o.youngs_modulus * o.second_moment / (L * o.radius);
@@ -221,7 +228,7 @@ TEST(ObjectWorld, RodBreaksPastTheBreakingStrainAndCountsExhaustedCapacity) {
   EXPECT_EQ(w.object(0).mode, PushMode::kBroken);
   EXPECT_NEAR(w.object(0).length() + w.object(1).length(), L - 2 * o.radius, 1e-15);
   EXPECT_NEAR((w.object(1).end0_S - w.object(0).end1_S).norm(), 2 * o.radius, 1e-15);  // the caps touch
-  ObjectWorldParameters none;
+  ObjectWorldParameters none = rigid_rods();
   none.rod_piece_capacity = 0;
   ObjectWorld full(sc, map, none);
   const PushReport refused = full.push(0, Vec3(0.0, 1.1 * P_break, 0.0), tip, 1e-6, 10.0);
@@ -243,7 +250,7 @@ TEST(ObjectWorld, RodPushedNearItsEndTurnsWholeWhereAMiddlePushBreaksIt) {
   Scene s;
   s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.634e-6, 0.5e-6, 5e-9));
   const Scene sc = rested(s, map);
-  ObjectWorld w(sc, map, ObjectWorldParameters{});
+  ObjectWorld w(sc, map, rigid_rods());
   const ObjectState o = w.object(0);
   const double L = o.length(), f = o.friction * (o.weight + o.adhesion);
   const double e = 0.4 * L, P = 1.01 * rod_rotation_threshold(f, L, e);
@@ -258,7 +265,7 @@ TEST(ObjectWorld, RodPushedNearItsEndTurnsWholeWhereAMiddlePushBreaksIt) {
   EXPECT_EQ(w.size(), 1u);
   EXPECT_NEAR(r.strain, off, 1e-9 * off);
   EXPECT_NEAR(r.strain / rod_peak_strain(P, L, o.radius, o.youngs_modulus, o.second_moment), 1.122499, 1e-5);
-  ObjectWorld m(sc, map, ObjectWorldParameters{});
+  ObjectWorld m(sc, map, rigid_rods());
   const PushReport b = m.push(0, Vec3(0.0, 1.01 * f * L, 0.0), centre + down, 1e-6, 1e3);
   EXPECT_TRUE(b.broke);
   EXPECT_NEAR(b.strain, mid, 1e-9 * mid);
@@ -274,7 +281,7 @@ TEST(ObjectWorld, RodPushedAtAQuarterTurnsWholeUnderALoadThatBreaksItAtTheMiddle
   Scene s;
   s.rods.push_back(tube(0.40e-6, 0.5e-6, 0.634e-6, 0.5e-6, 5e-9));
   const Scene sc = rested(s, map);
-  ObjectWorld w(sc, map, ObjectWorldParameters{});
+  ObjectWorld w(sc, map, rigid_rods());
   const ObjectState o = w.object(0);
   const double L = o.length(), f = o.friction * (o.weight + o.adhesion);
   const double e = 0.25 * L, P = 1.01 * rod_rotation_threshold(f, L, e);
@@ -286,7 +293,7 @@ TEST(ObjectWorld, RodPushedAtAQuarterTurnsWholeUnderALoadThatBreaksItAtTheMiddle
   EXPECT_EQ(r.mode, PushMode::kRotating);
   EXPECT_NEAR(r.strain / central, 2.0 * std::pow(1.5 - std::sqrt(1.25), 2) / (std::sqrt(1.25) - 0.5), 1e-6);
   EXPECT_LT(r.strain, o.breaking_strain);
-  ObjectWorld m(sc, map, ObjectWorldParameters{});
+  ObjectWorld m(sc, map, rigid_rods());
   const PushReport b = m.push(0, Vec3(0.0, P, 0.0), centre + down, 1e-6, 1e3);
   EXPECT_TRUE(b.broke);
   EXPECT_NEAR(b.strain, central, 1e-9 * central);
@@ -297,7 +304,7 @@ TEST(ObjectWorld, SnapshotCopiesTheObjects) {
   Scene s;
   s.spheres.push_back(gold(1e-6, 1e-6));
   s.rods.push_back(tube(0.4e-6, 0.5e-6, 0.6e-6, 0.5e-6, 5e-9));
-  const ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  const ObjectWorld w(rested(s, map), map, rigid_rods());
   std::vector<ObjectSnapshotEntry> out(1);
   EXPECT_EQ(w.snapshot(out), 1u);
   out.resize(4);
@@ -324,7 +331,7 @@ TEST(ObjectWorld, ContactNearMatchesABruteForceScan) {
   // Overlaps do not matter here: lower every object without rest_on's check.
   for (Sphere& o : s.spheres) o.centre_S.z() = o.radius;
   for (Rod& o : s.rods) o.end0_S.z() = o.end1_S.z() = o.radius;
-  const ObjectWorld w(s, map, ObjectWorldParameters{});
+  const ObjectWorld w(s, map, rigid_rods());
   int found = 0;
   for (int q = 0; q < 2000; ++q) {
     const Vec3 tip(u(rng), u(rng), 30e-9 + ur(rng));
@@ -360,7 +367,7 @@ TEST(ObjectWorld, RodPushedAtMidLengthTranslatesAndPushesASphere) {
   // A 10 nm sphere touching the rod on the far (+y) side: lateral distance
   // 2 sqrt(r1 r2) between the resting axes.
   s.spheres.push_back(gold(0.45e-6, 0.5e-6 + 2.0 * std::sqrt(5e-9 * 10e-9), 10e-9));
-  ObjectWorld w(rested(s, map), map, ObjectWorldParameters{});
+  ObjectWorld w(rested(s, map), map, rigid_rods());
   const ObjectState& rod = w.object(1);
   ASSERT_EQ(rod.kind, ObjectKind::kRod);
   const double f = rod.friction * (rod.weight + rod.adhesion), L = rod.length();

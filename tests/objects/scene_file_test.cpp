@@ -151,3 +151,58 @@ TEST(SceneFile, LoadedOnASubstrateTheObjectsRestAndMustLieInIt) {
 
 }  // namespace
 }  // namespace telenano::objects
+
+namespace telenano::objects {
+namespace {
+
+constexpr const char* kBentTube = R"(
+[[rod]]
+x0 = 0.4e-6
+y0 = 0.5e-6
+x1 = 0.45e-6
+y1 = 0.5e-6
+radius = 15e-9
+material = "cnt"
+
+[[rod]]
+x0 = 0.45e-6
+y0 = 0.5e-6
+x1 = 0.5e-6
+y1 = 0.52e-6
+radius = 15e-9
+material = "cnt"
+joined = true
+)";
+
+TEST(SceneFile, AJoinedRodContinuesTheRodBeforeAndRoundTrips) {
+  const Scene s = parse_scene(kBentTube, "bent.toml");
+  ASSERT_EQ(s.rods.size(), 2u);
+  EXPECT_FALSE(s.rods[0].joined);
+  EXPECT_TRUE(s.rods[1].joined);
+  const Scene back = parse_scene(format_scene(s), "bent-written.toml");
+  ASSERT_EQ(back.rods.size(), 2u);
+  EXPECT_TRUE(back.rods[1].joined);
+  EXPECT_EQ(back.rods[1].end0_S, s.rods[1].end0_S);
+  // Joined rods touch at their joint by design: not an overlap.
+  const surface::HeightMap flat = surface::make_height_map(100, 100, 1e-6, 1e-6);
+  Scene rested = s;
+  EXPECT_NO_THROW(rest_on(rested, flat, "bent.toml"));
+  EXPECT_EQ(rested.rods[1].end0_S, rested.rods[0].end1_S);
+}
+
+TEST(SceneFile, AJoinedRodThatDoesNotContinueTheOneBeforeIsRefusedNamingIt) {
+  // kBentTube with its last `from` replaced by `to` gives an error naming `expected`.
+  const auto refused = [](const std::string& from, const std::string& to, const std::string& expected) {
+    std::string text = kBentTube;
+    text.replace(text.rfind(from), from.size(), to);
+    const std::string e = error_of(text);
+    EXPECT_NE(e.find(expected), std::string::npos) << from << " -> " << to << ": " << e;
+  };
+  refused("material = \"cnt\"\n\n", "material = \"cnt\"\njoined = true\n\n", "rod 1 of 2: joined");
+  refused("x0 = 0.45e-6", "x0 = 0.46e-6", "rod 2 of 2: joined");
+  refused("radius = 15e-9", "radius = 16e-9", "rod 2 of 2: joined");
+  refused("joined = true", "joined = 1", "joined must be true or false");
+}
+
+}  // namespace
+}  // namespace telenano::objects

@@ -198,7 +198,18 @@ TEST(SimulatedAfmObjects, RefusesAWorldForAnotherTip) {
 // A thin 1.5 um tube across the path, pushed at mid-length by the tip pressed
 // on the substrate: past eps_f = 6.3 % (P ~ 8 nN, far below its sliding
 // threshold f L) it breaks in two during the tick, which allocates nothing.
-TEST(SimulatedAfmObjects, RodBreaksDuringTheRunWithoutAllocating) {
+// A 1.5 um tube pushed across its middle until it breaks, the stage
+// stepping `step` [m] per microsecond; `segment` is
+// ObjectWorldParameters::rod_segment_length. Returns the world's rod objects
+// after, and the peak strain on the way; asserts the loop allocated nothing.
+struct BreakRun {
+  std::size_t objects = 0;
+  std::uint64_t breaks = 0;
+  std::uint64_t relaxations = 0;
+  double peak = 0.0;
+};
+
+BreakRun break_during_run(double segment, double step) {
   const surface::HeightMap map = push_flat();
   objects::Scene s;
   objects::Rod rod;
@@ -208,7 +219,9 @@ TEST(SimulatedAfmObjects, RodBreaksDuringTheRunWithoutAllocating) {
   rod.material = "cnt";
   s.rods.push_back(rod);
   objects::rest_on(s, map, "test");
-  objects::ObjectWorld world(s, map, objects::ObjectWorldParameters{});
+  objects::ObjectWorldParameters wp;
+  wp.rod_segment_length = segment;
+  objects::ObjectWorld world(s, map, wp);
   SimulatedAfmParameters p = push_quiet();
   p.stage.coarse.position = Vec3(1e-6 - 40e-9, 1e-6, 2e-9);
   SimulatedAfm afm(p, map);
@@ -222,15 +235,15 @@ TEST(SimulatedAfmObjects, RodBreaksDuringTheRunWithoutAllocating) {
     afm.command(cmd);
     afm.step(1e-6);
   }
-  ASSERT_TRUE(afm.truth().tip->md.attached);
-  ASSERT_TRUE(alloc_hook_installed());
+  EXPECT_TRUE(afm.truth().tip->md.attached);
+  EXPECT_TRUE(alloc_hook_installed());
   AllocationGuard guard;
   double peak = 0.0;
-  for (int i = 0; i < 100000 && world.size() == 1; ++i) {
-    cmd.p_ST_ref.x() += 0.2e-12;
+  for (int i = 0; i < 100000 && world.counters().breaks == 0; ++i) {
+    cmd.p_ST_ref.x() += step;
     afm.command(cmd);
     afm.step(1e-6);
-    peak = std::max(peak, world.object(0).peak_strain);
+    for (const objects::ObjectState& o : world.objects()) peak = std::max(peak, o.peak_strain);
   }
   for (int i = 0; i < 1000; ++i) {
     cmd.p_ST_ref.x() += 0.2e-12;
@@ -238,10 +251,26 @@ TEST(SimulatedAfmObjects, RodBreaksDuringTheRunWithoutAllocating) {
     afm.step(1e-6);
   }
   EXPECT_EQ(guard.count(), 0u);
-  ASSERT_EQ(world.size(), 2u);
-  EXPECT_EQ(world.counters().breaks, 1u);
-  EXPECT_GT(peak, 0.063);
-  EXPECT_LT(peak, 0.07);  // broke as it passed the breaking strain
+  return BreakRun{world.size(), world.counters().breaks, world.counters().chain_relaxations, peak};
+}
+
+TEST(SimulatedAfmObjects, RodBreaksDuringTheRunWithoutAllocating) {
+  // A rigid capsule: it breaks in two, a new piece from the capacity reserved at setup.
+  const BreakRun r = break_during_run(0.0, 0.2e-12);
+  EXPECT_EQ(r.objects, 2u);
+  EXPECT_EQ(r.breaks, 1u);
+  EXPECT_GT(r.peak, 0.063);
+  EXPECT_LT(r.peak, 0.07);  // broke as it passed the breaking strain
+}
+
+TEST(SimulatedAfmObjects, ABendingChainPushedThroughTheRunAllocatesNothing) {
+  // Twelve elastic segments (1.5 um / 50 nm, at most 12), pushed 200 nm
+  // across its middle: the chain solves run in the substeps, the tube bends
+  // and slides, and nothing is allocated (breaking only unlinks a joint).
+  const BreakRun r = break_during_run(50e-9, 2e-12);
+  EXPECT_EQ(r.objects, 12u);
+  EXPECT_GT(r.peak, 1e-3) << "it bent";
+  EXPECT_GT(r.relaxations, 1000u) << "the chain was solved in the loop";
 }
 
 }  // namespace

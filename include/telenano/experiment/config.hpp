@@ -70,10 +70,10 @@ struct PushParticleParams {
 struct PushRodParams {
   double x = 1.0e-6, y = 1.0e-6;  // the rod's centre [m]
   double length = 500e-9;         // [m] (the 500 nm tube)
-  // Outer radius [m]: a 32 nm multiwalled tube (Falvo et al. 1997 bent tubes
-  // of 20-30 nm), for which a middle push breaks the 500 nm rod and an end
-  // push turns it whole (docs/objects.md gives the strains).
-  double radius = 16e-9;
+  // Outer radius [m]: a 30 nm multiwalled tube (Falvo et al. 1997 bent tubes
+  // of 20-30 nm), for which a middle push bends the 500 nm chain until it
+  // breaks and an end push turns it whole (docs/objects.md gives the strains).
+  double radius = 15e-9;
   std::string material = "cnt";
   double end_arm = 0.4;  // the end push's distance from the centre / length [-]
   // Tip apex above the substrate [m]: low on the tube's side, so that the

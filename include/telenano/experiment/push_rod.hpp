@@ -26,9 +26,13 @@ struct PushRodResult {
   // the friction per length the world derived for it and no push down:
   double predicted_rotation_load_N = 0.0;     // A.2's P = f (sqrt(L^2 + 4 e^2) - 2 e) at the end push's arm
   double predicted_translation_load_N = 0.0;  // f L, the middle push's
-  double predicted_end_strain = 0.0;          // peak strain of the turning rod at its threshold
-  double predicted_middle_strain = 0.0;       // A.3's P L r / (8 E I) at P = f L
-  double breaking_strain = 0.0;               // the material's [-]
+  // The end push's peak load from the bending chain's own statics (the
+  // world alone, the tip carried along): what a flexible tube holds, at
+  // most predicted_rotation_load_N (the rigid rod's) [N].
+  double predicted_chain_rotation_load_N = 0.0;
+  double predicted_end_strain = 0.0;     // peak strain of the turning rod at its threshold
+  double predicted_middle_strain = 0.0;  // A.3's P L r / (8 E I) at P = f L
+  double breaking_strain = 0.0;          // the material's [-]
   std::vector<TraceRow> end_trace, middle_trace;
 };
 

@@ -33,12 +33,15 @@ class ObjectEditor {
   std::optional<std::size_t> selected() const noexcept { return selected_; }
   // Selects object `index`; out of range: nothing selected.
   void select(std::optional<std::size_t> index) noexcept;
-  // The selected object's centre in x and y [m] (a rod's mid-point); nothing when none is selected.
+  // The selected object's centre in x and y [m] (a rod's mid-point; a rod
+  // joined to others, its tube's chord mid-point); nothing when none is selected.
   std::optional<Vec3> selected_centre() const noexcept;
   // Moves the selected object so that its centre is at (x, y) [m] (a rod keeps its
-  // direction and length). False when nothing is selected or x, y is not finite.
+  // direction and length; a rod joined to others moves with its whole tube).
+  // False when nothing is selected or x, y is not finite.
   bool move_selected_to(double x, double y) noexcept;
-  // Deletes the selected object; the selection moves to none. False when none was selected.
+  // Deletes the selected object (a joined rod: its whole tube); the selection
+  // moves to none. False when none was selected.
   bool remove_selected();
 
   // "sphere 2 of 3, gold, r 25.0 nm at (1000.0, 1200.0) nm": one line of the panel's list.

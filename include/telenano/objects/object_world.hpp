@@ -23,6 +23,9 @@
 #include "telenano/surface/height_map.hpp"
 
 namespace telenano::objects {
+namespace chain {
+struct Chain;
+}
 
 inline constexpr std::uint32_t kNoObject = 0xffffffffu;
 
@@ -47,6 +50,11 @@ struct ObjectWorldParameters {
   // Pieces reserved for breaking rods [-]: when used up, a rod past its
   // breaking strain stays whole (counted).
   std::size_t rod_piece_capacity = 64;
+  // Rods as chains of elastic beam segments (docs/objects.md, "Bending
+  // rods"): a rod longer than this is n = ceil(L / this) equal segments (at
+  // most 12) [m], >= 0; 0: every rod one rigid capsule. 50 nm: ten segments
+  // along the 500 nm tubes Falvo et al. (Nature 389:582, 1997) bent.
+  double rod_segment_length = 50e-9;
   double max_step = 1e-9;       // largest move of a pushed object in one push() [m], > 0
   double search_range = 20e-9;  // largest gap contact_near() reports [m], > 0
 };
@@ -74,6 +82,14 @@ struct ObjectState {
   double youngs_modulus = 0.0;   // [Pa]
   double second_moment = 0.0;    // section I [m^4] (rods)
   double breaking_strain = 0.0;  // [-]; 0: does not break
+  // A rod segment's chain: its neighbours (kNoObject at a free end) and the
+  // length it has unbent [m].
+  std::uint32_t chain_prev = kNoObject;
+  std::uint32_t chain_next = kNoObject;
+  std::uint32_t chain = kNoObject;  // the rod it was cut from (its first segment's id); pieces keep it
+  double rest_length = 0.0;
+
+  bool chained() const noexcept { return chain_prev != kNoObject || chain_next != kNoObject; }
 
   Vec3 centre_S() const noexcept { return 0.5 * (end0_S + end1_S); }
   double length() const noexcept { return (end1_S - end0_S).norm(); }
@@ -113,6 +129,7 @@ struct ObjectWorldCounters {
   std::uint64_t neighbour_moves = 0;     // objects moved by an overlapping neighbour
   std::uint64_t chain_truncated = 0;     // overlap resolutions cut short (queue full)
   std::uint64_t edge_clamps = 0;         // moves stopped by the scan's edge
+  std::uint64_t chain_relaxations = 0;   // chain solves that moved a node
 };
 
 // One object for display and recording (plain, fixed size).
@@ -179,6 +196,11 @@ class ObjectWorld {
   const PushReport& push_by(std::uint32_t object, const Vec3& force_on_object_S, const Vec3& tip_centre_S,
                             double travel) noexcept;
 
+  // Real-time: lets the rod chain last pushed come to rest with the tip gone
+  // (its nodes slide where the bend's force exceeds their friction; the
+  // rest of the bend stays, held). Cheap once it is at rest.
+  void settle() noexcept;
+
   // Real-time: copies up to out.size() objects; returns how many.
   std::size_t snapshot(std::span<ObjectSnapshotEntry> out) const noexcept;
 
@@ -195,6 +217,13 @@ class ObjectWorld {
   void push_sphere(ObjectState& o, const Vec3& force, const Vec3& tip_centre, const PushResponse& how) noexcept;
   void push_rod(std::uint32_t id, const Vec3& force, const Vec3& tip_centre, const PushResponse& how) noexcept;
   bool break_rod(std::uint32_t id, const Vec3& at_S) noexcept;
+  // A chained rod segment (object_chain_push.cpp).
+  void push_chain(std::uint32_t id, const Vec3& force, const Vec3& tip_centre, const PushResponse& how) noexcept;
+  // The chain through `id`, head first, into chain_ids_; false if it is longer than a chain can be.
+  bool collect_chain(std::uint32_t id) noexcept;
+  void shift_chain(std::uint32_t id, const Vec3& shift_S) noexcept;
+  // Puts chain_ids_' segments where the solved chain has its nodes.
+  void place_chain(const chain::Chain& c) noexcept;
   // Moves o by the lateral shift [m], z following the substrate, inside the area.
   void shift(ObjectState& o, const Vec3& shift_S) noexcept;
   void rest(ObjectState& o, const Vec3& old0, const Vec3& old1) noexcept;
@@ -213,6 +242,8 @@ class ObjectWorld {
   std::vector<std::uint32_t> near_;       // one object's neighbours, capacity fixed
   std::vector<std::uint32_t> changed_;    // changes(), capacity: every object
   std::vector<std::uint8_t> is_changed_;  // per object: in changed_ [0/1]
+  std::vector<std::uint32_t> chain_ids_;  // one chain's segments, capacity fixed
+  std::uint32_t unsettled_ = kNoObject;   // a segment of the chain last pushed, until it is at rest
   double max_reach_ = 0.0;
   std::uint64_t version_ = 0;
   ObjectWorldCounters counters_;

@@ -23,6 +23,10 @@ enum class PushMode : std::uint8_t {
 };
 std::string_view mode_name(PushMode mode) noexcept;
 
+// A rod pushed within this fraction of its length from its centre bends
+// (A.3) rather than turning about its pivot (A.2) [-].
+inline constexpr double kCentralPushFraction = 0.05;
+
 // DMT pull-off of a sphere of reduced radius R* on a flat, 2 pi W R* [N]
 // (Derjaguin, Muller & Toporov 1975; notes A.1).
 double dmt_pull_off(double work_of_adhesion, double reduced_radius) noexcept;

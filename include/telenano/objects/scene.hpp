@@ -26,6 +26,9 @@ struct Rod {
   Vec3 end1_S = Vec3::Zero();
   double radius = 0.0;   // outer radius [m]
   std::string material;  // a physics::material() name
+  // Joined to the rod before it in the scene (its end1 is this one's end0):
+  // one elastic chain, as a bent tube is saved (docs/objects.md, "Bending rods").
+  bool joined = false;
 
   // Axis length [m].
   double length() const noexcept { return (end1_S - end0_S).norm(); }
@@ -44,7 +47,7 @@ struct Scene {
 // Appends a sphere (centre end0_S) or a rod (axis end0_S..end1_S) [m]: how a
 // scene is built again from live states, records or messages.
 void add_object(Scene& scene, ObjectKind kind, const Vec3& end0_S, const Vec3& end1_S, double radius,
-                std::string material);
+                std::string material, bool joined = false);
 
 // The area objects may lie in, frame S [m]: a scan covers [0, xreal] x [0, yreal].
 struct SceneArea {
@@ -69,6 +72,9 @@ void rest_on(Scene& scene, const surface::HeightMap& substrate, std::string_view
 // Overlap accepted between resting objects, as a fraction of the smaller
 // radius [-]: touching neighbours, as detected in a scan, stay valid.
 inline constexpr double kOverlapTolerance = 0.02;
+// A joined rod starts within this fraction of its length of the end of the
+// rod before it [-] (the files write 17 digits: a saved chain is exact).
+inline constexpr double kJoinTolerance = 1e-9;
 
 // The object's name in messages: "sphere 2 of 3" (counted from 1).
 std::string object_name(std::string_view kind, std::size_t index, std::size_t count);

@@ -13,13 +13,13 @@
 namespace telenano::runtime {
 
 struct ObjectRecord {
-  double t = 0.0;            // loop time [s]
-  std::uint64_t tick = 0;    // haptic tick index
-  std::uint32_t id = 0;      // the object's number: spheres, then rods, then pieces of broken rods
-  std::uint8_t kind = 0;     // 0: sphere, 1: rod
-  std::uint8_t mode = 0;     // what it does now (objects::PushMode)
-  std::uint8_t present = 1;  // 0: gone
-  std::uint8_t reserved = 0;
+  double t = 0.0;              // loop time [s]
+  std::uint64_t tick = 0;      // haptic tick index
+  std::uint32_t id = 0;        // the object's number: spheres, then rods, then pieces of broken rods
+  std::uint8_t kind = 0;       // 0: sphere, 1: rod
+  std::uint8_t mode = 0;       // what it does now (objects::PushMode)
+  std::uint8_t present = 1;    // 0: gone
+  std::uint8_t joined = 0;     // 1: a rod segment joined to object id - 1 (one bending tube)
   Triple end0_S{};             // a sphere's centre, a rod's axis end 0, in S [m]
   Triple end1_S{};             // a sphere's centre, a rod's axis end 1 [m]
   double radius = 0.0;         // [m]
@@ -45,6 +45,7 @@ inline ObjectRecord make_object_record(double t, std::uint64_t tick, std::uint32
   r.radius = o.radius;
   r.peak_strain = o.peak_strain;
   r.material = o.material;
+  r.joined = o.chain_prev != objects::kNoObject ? 1 : 0;  // a chain's segments have consecutive ids
   return r;
 }
 
