@@ -8,6 +8,9 @@
 // and 10,000 other spheres spread over the scan ("0": the pushed sphere
 // alone, the baseline). Goal: step_ns_10000 <= 2 x step_ns_0 in the same run
 // (the grid keeps the object query local).
+// chain_push_us: one ObjectWorld::push_by of a 500 nm, 30 nm nanotube of ten
+// elastic segments, pushed 1 nm at 0.4 L from its centre (the chain's
+// solve); baseline rod_push_us, the same push of the rigid rod.
 // Each part below adds its figures; a new part adds keys without touching the others.
 #include <functional>
 #include <iostream>
@@ -20,6 +23,7 @@
 #include "command.hpp"
 #include "telenano/objects/detect.hpp"
 #include "telenano/objects/detect_bench.hpp"
+#include "telenano/objects/object_world.hpp"
 #include "telenano/slave/object_push_bench.hpp"
 #include "telenano/surface/processing.hpp"
 
@@ -69,9 +73,39 @@ void push_figures(std::vector<ObjectsFigure>& out) {
       {"step_ns_10000", push_substep_ns(10000), "ns  ... among 10,000 other spheres (goal <= 2 x step_ns_0)"});
 }
 
+// Median time of one 1 nm push [us] of the 500 nm tube at 0.4 L, over 7
+// runs of 100 pushes from rest; segment = rod_segment_length (0: rigid).
+double tube_push_us(double segment) {
+  const surface::HeightMap map = surface::make_height_map(200, 200, 2e-6, 2e-6);
+  objects::Scene scene;
+  scene.rods.push_back(objects::Rod{Vec3(0.75e-6, 1e-6, 0.0), Vec3(1.25e-6, 1e-6, 0.0), 15e-9, "cnt"});
+  objects::rest_on(scene, map, "bench");
+  objects::ObjectWorldParameters p;
+  p.rod_segment_length = segment;
+  constexpr int kPushes = 100;
+  const double s = median_seconds(
+      [&] {
+        objects::ObjectWorld w(scene, map, p);
+        for (int i = 0; i < kPushes; ++i) {
+          const Vec3 tip(1.2e-6, 1e-6 - 45e-9 + 1e-9 * i, 15e-9);
+          const objects::ObjectContact c = w.contact_near(tip);
+          if (c.object != objects::kNoObject)
+            do_not_optimize(w.push_by(c.object, Vec3(0.0, 1e-3, 0.0), tip, 1e-9).moved);
+        }
+      },
+      7);
+  return s / kPushes * 1e6;
+}
+
+void chain_figures(std::vector<ObjectsFigure>& out) {
+  out.push_back({"chain_push_us", tube_push_us(50e-9), "us  one 1 nm push of a 500 nm tube of 10 elastic segments"});
+  out.push_back({"rod_push_us", tube_push_us(0.0), "us  baseline: the same push of the rigid rod"});
+}
+
 // The parts of the bench, in order.
 const std::vector<std::function<void(std::vector<ObjectsFigure>&)>>& objects_bench_parts() {
-  static const std::vector<std::function<void(std::vector<ObjectsFigure>&)>> parts = {detect_figures, push_figures};
+  static const std::vector<std::function<void(std::vector<ObjectsFigure>&)>> parts = {detect_figures, push_figures,
+                                                                                      chain_figures};
   return parts;
 }
 
@@ -90,7 +124,8 @@ void run_objects_bench(bool json) {
 
 const RegisterBench kObjectsBench(
     "objects", "Particle detection on a 4096^2 scan; a substep pushing a sphere among 0, 100, 10,000 objects",
-    "detect_ms_4096, level_ms_4096, step_ns_0, step_ns_100, step_ns_10000", run_objects_bench);
+    "detect_ms_4096, level_ms_4096, step_ns_0, step_ns_100, step_ns_10000, chain_push_us, rod_push_us",
+    run_objects_bench);
 
 }  // namespace
 }  // namespace telenano::app

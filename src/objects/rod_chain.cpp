@@ -16,8 +16,10 @@ using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxDof, 1>;
 // A free node that moves less than this in a solve stays where it is [m]:
 // far below any push step, far above the solve's round-off.
 constexpr double kStuckMove = 1e-16;
-// Reweighted least squares passes per Newton step [-].
+// Reweighted least squares passes per Newton step, at most [-], and the
+// relative change of the moves that ends them sooner.
 constexpr int kReweights = 24;
+constexpr double kConverged = 1e-6;
 
 Vec2 perp(const Vec2& v) noexcept { return Vec2(-v.y(), v.x()); }
 
@@ -152,10 +154,14 @@ RelaxReport relax(Chain& c, const Push* push, int newton_steps) noexcept {
         const double w = c.hold[k] / std::max(d_prev.segment<2>(i).norm(), kStuckMove);
         A.block<2, 2>(i, i) += w * Eigen::Matrix2d::Identity();
       }
-      Eigen::LDLT<Matrix> ldlt(A);
-      d = ldlt.solve(b);
+      Eigen::LLT<Matrix> llt(A);  // A is positive definite: H >= 0, w > 0 on the free nodes
+      d = llt.solve(b);
       if (!d.allFinite()) return report;
       if (pass == kReweights) break;
+      // Converged weights end the reweighting early (to 1e-6 of the largest move).
+      if (pass >= 3 && pass < kReweights - 1 &&
+          (d - d_prev).lpNorm<Eigen::Infinity>() <= kConverged * d.lpNorm<Eigen::Infinity>())
+        pass = kReweights - 1;
       // The last pass: nodes that barely move are held still, the rest solved again.
       if (pass == kReweights - 1) {
         for (std::size_t k = 0; k <= n; ++k)

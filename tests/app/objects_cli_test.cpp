@@ -126,7 +126,8 @@ TEST(ObjectsCli, BenchPrintsTheDetectAndPushFiguresWithTheirBaselines) {
   const CliResult r = run_cli(TELENANO_EXE, {"bench", "objects", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto doc = nlohmann::json::parse(r.out);
-  for (const char* key : {"detect_ms_4096", "level_ms_4096", "step_ns_0", "step_ns_100", "step_ns_10000"}) {
+  for (const char* key : {"detect_ms_4096", "level_ms_4096", "step_ns_0", "step_ns_100", "step_ns_10000",
+                          "chain_push_us", "rod_push_us"}) {
     ASSERT_TRUE(doc.contains(key)) << key << " in " << r.out;
     EXPECT_GT(doc[key].get<double>(), 0.0) << key;  // a time, not a speed goal: those are the bench's
   }
