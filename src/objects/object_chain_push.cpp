@@ -208,4 +208,13 @@ void ObjectWorld::settle() noexcept {
   unsettled_ = id;  // until a solve moves nothing
 }
 
+void ObjectWorld::rest_chains() noexcept {
+  constexpr int kSetupSteps = 200;  // Newton steps per chain at most [-]: setup, not a substep
+  for (std::uint32_t i = 0; i < objects_.size(); ++i) {
+    if (!objects_[i].chained() || objects_[i].chain_prev != kNoObject || !collect_chain(i)) continue;
+    chain::Chain c = chain_of(objects_, chain_ids_);
+    if (chain::relax(c, nullptr, kSetupSteps).moved > 0) place_chain(c);
+  }
+}
+
 }  // namespace telenano::objects

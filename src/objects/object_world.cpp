@@ -153,6 +153,10 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
   chain_ids_.reserve(kMaxSegments);
   changed_.reserve(objects_.capacity());
   is_changed_.assign(objects_.capacity(), 0);
+  // A tube loaded bent comes to rest before anything runs: the start state.
+  rest_chains();
+  clear_changes();
+  version_ = 0;
 }
 
 void ObjectWorld::reindex(std::uint32_t id) noexcept {

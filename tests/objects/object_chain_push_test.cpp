@@ -182,5 +182,33 @@ TEST(ObjectChainPush, JoinedRodsOfASceneAreOneChainAsSaved) {
   EXPECT_EQ(w.object(2).chain, w.object(0).chain);
 }
 
+TEST(ObjectChainPush, ATubeLoadedBentFurtherThanFrictionHoldsSpringsBackAtSetup) {
+  // A 5 nm kink over 40 nm segments of a 30 nm tube: EI theta / l^2 is some
+  // micronewtons, friction holds tens of nanonewtons.
+  const surface::HeightMap map = flat_wafer();
+  Scene s;
+  for (int k = 0; k < 3; ++k) {
+    Rod o;
+    o.end0_S = Vec3(0.8e-6 + 40e-9 * k, 1e-6 + (k == 2 ? 5e-9 : 0.0), 0.0);
+    o.end1_S = Vec3(0.8e-6 + 40e-9 * (k + 1), 1e-6 + (k >= 1 ? 5e-9 : 0.0), 0.0);
+    o.radius = 15e-9;
+    o.material = "cnt";
+    o.joined = k > 0;
+    s.rods.push_back(o);
+  }
+  rest_on(s, map, "test");
+  const auto turn_at_1 = [](const Vec3& a0, const Vec3& a1, const Vec3& b1) {
+    const Vec3 a = a1 - a0, b = b1 - a1;
+    return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y()));
+  };
+  const double loaded = turn_at_1(s.rods[0].end0_S, s.rods[0].end1_S, s.rods[1].end1_S);
+  const ObjectWorld w(s, map, ObjectWorldParameters{});
+  const double rested = turn_at_1(w.object(0).end0_S, w.object(0).end1_S, w.object(1).end1_S);
+  EXPECT_LT(rested, 0.5 * loaded);
+  EXPECT_EQ(w.version(), 0u) << "the rested tube is the start state";
+  EXPECT_TRUE(w.changes().empty());
+  for (std::uint32_t i = 0; i < 3; ++i) EXPECT_NEAR(w.object(i).length(), w.object(i).rest_length, 1e-11) << i;
+}
+
 }  // namespace
 }  // namespace telenano::objects

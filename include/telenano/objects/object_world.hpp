@@ -222,6 +222,9 @@ class ObjectWorld {
   // The chain through `id`, head first, into chain_ids_; false if it is longer than a chain can be.
   bool collect_chain(std::uint32_t id) noexcept;
   void shift_chain(std::uint32_t id, const Vec3& shift_S) noexcept;
+  // Setup: lets every chain come to rest (a scene's bent tube whose bend
+  // friction cannot hold springs back until it can).
+  void rest_chains() noexcept;
   // Puts chain_ids_' segments where the solved chain has its nodes.
   void place_chain(const chain::Chain& c) noexcept;
   // Moves o by the lateral shift [m], z following the substrate, inside the area.
