@@ -161,8 +161,8 @@ TEST(ObjectChainPush, AnEndPushTurnsAStiffShortTubeNearlyStraight) {
 namespace telenano::objects {
 namespace {
 
-TEST(ObjectChainPush, JoinedRodsOfASceneAreOneChainAsSaved) {
-  const surface::HeightMap map = flat_wafer();
+// Three joined 40 nm rods of a 30 nm tube with a 5 nm kink at the first joint, rested.
+Scene kinked_tube(const surface::HeightMap& map) {
   Scene s;
   for (int k = 0; k < 3; ++k) {
     Rod o;
@@ -174,6 +174,12 @@ TEST(ObjectChainPush, JoinedRodsOfASceneAreOneChainAsSaved) {
     s.rods.push_back(o);
   }
   rest_on(s, map, "test");
+  return s;
+}
+
+TEST(ObjectChainPush, JoinedRodsOfASceneAreOneChainAsSaved) {
+  const surface::HeightMap map = flat_wafer();
+  const Scene s = kinked_tube(map);
   const ObjectWorld w(s, map, ObjectWorldParameters{});
   ASSERT_EQ(w.size(), 3u) << "a joined rod is one segment, not split again";
   EXPECT_EQ(w.object(0).chain_next, 1u);
@@ -186,17 +192,7 @@ TEST(ObjectChainPush, ATubeLoadedBentFurtherThanFrictionHoldsSpringsBackAtSetup)
   // A 5 nm kink over 40 nm segments of a 30 nm tube: EI theta / l^2 is some
   // micronewtons, friction holds tens of nanonewtons.
   const surface::HeightMap map = flat_wafer();
-  Scene s;
-  for (int k = 0; k < 3; ++k) {
-    Rod o;
-    o.end0_S = Vec3(0.8e-6 + 40e-9 * k, 1e-6 + (k == 2 ? 5e-9 : 0.0), 0.0);
-    o.end1_S = Vec3(0.8e-6 + 40e-9 * (k + 1), 1e-6 + (k >= 1 ? 5e-9 : 0.0), 0.0);
-    o.radius = 15e-9;
-    o.material = "cnt";
-    o.joined = k > 0;
-    s.rods.push_back(o);
-  }
-  rest_on(s, map, "test");
+  const Scene s = kinked_tube(map);
   const auto turn_at_1 = [](const Vec3& a0, const Vec3& a1, const Vec3& b1) {
     const Vec3 a = a1 - a0, b = b1 - a1;
     return std::abs(std::atan2(a.x() * b.y() - a.y() * b.x(), a.x() * b.x() + a.y() * b.y()));
