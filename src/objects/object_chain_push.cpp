@@ -195,26 +195,27 @@ void ObjectWorld::push_chain(std::uint32_t id, const Vec3& f, const Vec3& tip_ce
   note_motion(pushed, moving, last_.moved > 0.0);
 }
 
+bool ObjectWorld::relax_chain(std::uint32_t id, int newton_steps) noexcept {
+  if (!objects_[id].chained() || !collect_chain(id)) return false;
+  chain::Chain c = chain_of(objects_, chain_ids_);
+  if (chain::relax(c, nullptr, newton_steps).moved == 0) return false;  // at rest: the bend is held
+  place_chain(c);
+  return true;
+}
+
 void ObjectWorld::settle() noexcept {
   if (unsettled_ == kNoObject) return;
   const std::uint32_t id = unsettled_;
   unsettled_ = kNoObject;
-  if (!objects_[id].chained() || !collect_chain(id)) return;
-  chain::Chain c = chain_of(objects_, chain_ids_);
-  const chain::RelaxReport rr = chain::relax(c, nullptr, kPushSteps);
-  if (rr.moved == 0) return;  // at rest: the bend is held
+  if (!relax_chain(id, kPushSteps)) return;
   ++counters_.chain_relaxations;
-  place_chain(c);
   unsettled_ = id;  // until a solve moves nothing
 }
 
 void ObjectWorld::rest_chains() noexcept {
   constexpr int kSetupSteps = 200;  // Newton steps per chain at most [-]: setup, not a substep
-  for (std::uint32_t i = 0; i < objects_.size(); ++i) {
-    if (!objects_[i].chained() || objects_[i].chain_prev != kNoObject || !collect_chain(i)) continue;
-    chain::Chain c = chain_of(objects_, chain_ids_);
-    if (chain::relax(c, nullptr, kSetupSteps).moved > 0) place_chain(c);
-  }
+  for (std::uint32_t i = 0; i < objects_.size(); ++i)
+    if (objects_[i].chain_prev == kNoObject) (void)relax_chain(i, kSetupSteps);  // each chain once, from its head
 }
 
 }  // namespace telenano::objects

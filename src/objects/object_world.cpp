@@ -20,13 +20,11 @@ namespace {
 constexpr double kStandardGravity = 9.80665;  // [m/s^2]
 // Overlap resolution work list per push [-]: a chain longer than this stops (counted).
 constexpr std::size_t kChainCapacity = 256;
-// Most segments a rod chain has [-] (rod_chain.hpp).
-constexpr std::size_t kMaxSegments = chain::kMaxSegments;
-
 // How many segments a rod of length L [m] becomes.
 std::size_t segments_for(double L, const ObjectWorldParameters& p) noexcept {
   if (!(p.rod_segment_length > 0.0)) return 1;
-  return std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(L / p.rod_segment_length - 1e-9)), 1, kMaxSegments);
+  return std::clamp<std::size_t>(static_cast<std::size_t>(std::ceil(L / p.rod_segment_length - 1e-9)), 1,
+                                 chain::kMaxSegments);
 }
 
 std::uint16_t material_index(const std::string& name, const std::string& what) {
@@ -150,7 +148,7 @@ ObjectWorld::ObjectWorld(const Scene& rested, const surface::HeightMap& substrat
   for (std::size_t i = 0; i < objects_.size(); ++i) reindex(static_cast<std::uint32_t>(i));
   queue_.reserve(kChainCapacity);
   near_.reserve(objects_.capacity());
-  chain_ids_.reserve(kMaxSegments);
+  chain_ids_.reserve(chain::kMaxSegments);
   changed_.reserve(objects_.capacity());
   is_changed_.assign(objects_.capacity(), 0);
   // A tube loaded bent comes to rest before anything runs: the start state.

@@ -222,6 +222,9 @@ class ObjectWorld {
   // The chain through `id`, head first, into chain_ids_; false if it is longer than a chain can be.
   bool collect_chain(std::uint32_t id) noexcept;
   void shift_chain(std::uint32_t id, const Vec3& shift_S) noexcept;
+  // The chain through `id` with the tip gone: its nodes slide where the
+  // bend's force exceeds their friction. True when one moved.
+  bool relax_chain(std::uint32_t id, int newton_steps) noexcept;
   // Setup: lets every chain come to rest (a scene's bent tube whose bend
   // friction cannot hold springs back until it can).
   void rest_chains() noexcept;
