@@ -59,16 +59,17 @@ struct Stage {
   std::vector<TraceRow> trace;
   double rotation = 0.0;  // [rad]
   double peak_strain = 0.0;
-  double statics_load = 0.0;  // statics_peak_load [N]
+  double statics_load = 0.0;  // statics_peak_load [N], when asked for
   std::size_t pieces = 1;
   bool broken = false;
   objects::ObjectState start;  // the rod at rest, as the world derived it
 };
 
 // One push from rest: the tip `gap` from the rod's -y side at `arm` from its
-// centre along x, its apex apex_height above the substrate, moved push along +y.
-Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem::path& out, const char* name,
-              const Progress& progress) {
+// centre along x, its apex apex_height above the substrate, moved push along
+// +y; with `statics`, the chain's own statics for the same push beside it.
+Stage push_at(const ExperimentConfig& config, double arm, bool statics, const std::filesystem::path& out,
+              const char* name, const Progress& progress) {
   const PushRodParams& pr = config.push_rod;
   runtime::StackConfig sc = config.stack;
   sc.objects_file.clear();
@@ -85,7 +86,7 @@ Stage push_at(const ExperimentConfig& config, double arm, const std::filesystem:
   const double reach = Rt + pr.radius + pr.gap;
   const double dy = std::sqrt(std::max(0.0, reach * reach - dz * dz));
   Stage st;
-  st.statics_load = statics_peak_load(rested, scan, sc.object_world, q, pr.push);
+  if (statics) st.statics_load = statics_peak_load(rested, scan, sc.object_world, q, pr.push);
   sc.start = runtime::StartPoint::kGiven;
   sc.start_xyz = Vec3(q.x(), q.y() - dy, bottom + pr.apex_height);
   sc.device = "scripted";
@@ -129,8 +130,9 @@ PushRodResult run_push_rod(const ExperimentConfig& config, const std::filesystem
       if (progress) progress(from + 0.5 * f);
     });
   };
-  const Stage end = push_at(config, pr.end_arm * pr.length, out, "end", half(0.0));
-  const Stage middle = push_at(config, 0.0, out, "middle", half(0.5));
+  // (the chain's statics are the end push's prediction; the middle push's is the rigid rod's strain)
+  const Stage end = push_at(config, pr.end_arm * pr.length, true, out, "end", half(0.0));
+  const Stage middle = push_at(config, 0.0, false, out, "middle", half(0.5));
 
   PushRodResult r;
   r.rotation_deg = std::abs(end.rotation) * 180.0 / std::numbers::pi;
