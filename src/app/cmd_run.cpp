@@ -44,6 +44,9 @@ void run_session(const SessionRunOptions& o) {
     rescans = std::make_unique<runtime::SessionRescans>(
         s, stack.scan(), stack.object_world(), stack.config().afm, o.rescan.settings(),
         o.rescan.policy(o.record.empty() ? std::string() : o.record + ".rescans"));
+    // No viewer here: the rescans replay the session's dents themselves, so
+    // that they image the marks the slave made and feels.
+    if (c.plastic_marks) rescans->follow_dents(c.deformer);
   }
   s.start();
   if (rescans) {

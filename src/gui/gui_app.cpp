@@ -78,7 +78,10 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
   session_ = &session;
   renderer_.set_surface(session.scan());
   shown_ = session.scan();
-  const runtime::SessionRescans* r = session.rescans();
+  runtime::SessionRescans* r = session.rescans();
+  // A plastic session's dents stay: its rescans image them as the display has them.
+  if (r != nullptr && display_deformer_->params().recovery == deformation::Recovery::kPlastic)
+    r->set_substrate(&display_deformer_->deformed());
   picture_version_ = r != nullptr ? r->rescanner().picture().version() : 0;
   rescans_shown_ = r != nullptr ? r->rescanner().rescans().size() : 0;
   rect_armed_ = rect_dragging_ = false;

@@ -125,10 +125,24 @@ void SessionRescans::measure_drift(const Rescan& r) {
                                 ff->value);
 }
 
+void SessionRescans::follow_dents(const deformation::DeformerParams& params) {
+  deformation::DeformerParams plastic = params;
+  plastic.recovery = deformation::Recovery::kPlastic;  // the dents that stay are what a rescan sees
+  dents_ = std::make_unique<deformation::SurfaceDeformer>(scan_, plastic);
+  dented_ = &dents_->deformed();
+}
+
+void SessionRescans::replay_dents() {
+  if (!dents_) return;
+  DeformationEvent ev;
+  while (session_.pop_deformation(ev)) (void)(ev.touching ? dents_->touch(ev.contact) : dents_->release());
+}
+
 const Rescan* SessionRescans::poll() {
   replica_.follow(session_);
+  replay_dents();
   apply_policy(session_.latest().t, true);
-  const Rescan* r = driver_.poll(scan_, replica_.scene());
+  const Rescan* r = driver_.poll(substrate(), replica_.scene());
   if (r != nullptr) {
     save(*r);
     if (r->reason == "reference") measure_drift(*r);
@@ -138,12 +152,13 @@ const Rescan* SessionRescans::poll() {
 
 std::size_t SessionRescans::finish() {
   replica_.follow(session_);
+  replay_dents();
   const double t = session_.latest().t;
   // The session is over: a push that ended is over however short the pause.
   apply_policy(std::numeric_limits<double>::infinity(), false);
   std::size_t n = 0;
   for (const RescanDriver::Request& q : driver_.take_pending()) {
-    save(rescanner_.rescan(scan_, replica_.scene(), q.window, t, q.reason));
+    save(rescanner_.rescan(substrate(), replica_.scene(), q.window, t, q.reason));
     ++n;
   }
   return n;

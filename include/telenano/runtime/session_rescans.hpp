@@ -7,8 +7,10 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
+#include "telenano/deformation/surface_deformer.hpp"
 #include "telenano/imaging/drift_estimator.hpp"
 #include "telenano/objects/object_world.hpp"
 #include "telenano/runtime/drift_tracker.hpp"
@@ -62,6 +64,18 @@ class SessionRescans {
   // requested and not imaged yet, imaged now on the last world. Returns how many.
   std::size_t finish();
 
+  // The substrate the rescans image: the session's scan, with the lasting
+  // dents of a plastic session (deformation module). A viewer that replays
+  // the session's deformation events on a plastic deformer of its own hands
+  // its deformed() surface here (nullptr: the scan again), which must outlive
+  // the rescans or the next call. Without a viewer, follow_dents() has the
+  // rescans replay the events themselves on a plastic deformer over the scan
+  // (they then take the events the session queues for a viewer). Throws
+  // InvalidParameter as SurfaceDeformer does.
+  void set_substrate(const surface::HeightMap* dented) noexcept { dented_ = dented; }
+  void follow_dents(const deformation::DeformerParams& params);
+  const surface::HeightMap& substrate() const noexcept { return dented_ != nullptr ? *dented_ : scan_; }
+
   const Rescanner& rescanner() const noexcept { return rescanner_; }
   Rescanner& rescanner() noexcept { return rescanner_; }
   const ObjectReplica& replica() const noexcept { return replica_; }
@@ -77,6 +91,7 @@ class SessionRescans {
   void save(const Rescan& r);
   void apply_policy(double t, bool reference);
   void measure_drift(const Rescan& r);
+  void replay_dents();
 
   Session& session_;
   const surface::HeightMap& scan_;
@@ -86,6 +101,8 @@ class SessionRescans {
   RescanDriver driver_;
   double next_reference_ = 0.0;  // loop time of the next reference rescan [s]
   DriftTracker drift_;
+  const surface::HeightMap* dented_ = nullptr;            // the substrate with its dents, when set
+  std::unique_ptr<deformation::SurfaceDeformer> dents_;  // follow_dents()'s own
 };
 
 }  // namespace telenano::runtime

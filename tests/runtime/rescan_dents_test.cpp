@@ -1,0 +1,101 @@
+// A plastic session's dents in its rescans: the scripted operator presses
+// the tip into a flat substrate and lifts it; a rescan over the spot then
+// images the mark the slave made (and feels), as the ideal image of the
+// dented substrate predicts it.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "quiet_afm.hpp"
+#include "telenano/imaging/world_image.hpp"
+#include "telenano/runtime/session_rescans.hpp"
+#include "telenano/runtime/teleop_stack.hpp"
+#include "telenano/surface/sampling.hpp"
+#include "telenano/surface/write_gsf.hpp"
+#include "temp_path.hpp"
+
+namespace telenano::runtime {
+namespace {
+
+// The image's height at (x, y) of frame S, the window's corner at (x0, y0) [m].
+double height_at(const surface::HeightMap& image, const imaging::ScanWindow& w, double x, double y) {
+  return surface::sample(image, x - w.x0, y - w.y0, surface::Interpolation::kBilinear).z;
+}
+
+TEST(SessionRescans, APlasticSessionsRescanImagesTheDentTheSlaveMade) {
+  const auto flat = test::temp_path("rescan-dent-flat.gsf");
+  surface::write_gsf_file(flat, surface::make_height_map(128, 128, 2e-6, 2e-6));
+  StackConfig c;
+  c.surface = flat.string();
+  c.afm = test::quiet_afm_parameters();
+  c.plastic_marks = true;
+  c.start = StartPoint::kGiven;
+  c.start_xyz = Vec3(1e-6, 1e-6, 5e-9);  // the tip 5 nm above the flat
+  c.session.realtime = false;
+  // Down 40 nm at the tip: 35 nm of cantilever, 280 nN at 8 N/m; then up.
+  const Vec3 down(0.0, -40e-9 / c.position_scale, 0.0);  // the device's y is the slave's z
+  const Vec3 up(0.0, 30e-9 / c.position_scale, 0.0);    // well off the surface: the tip lets go
+  c.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman},
+                 {1.0, down, master::kButtonDeadman},
+                 {1.3, down, master::kButtonDeadman},
+                 {2.3, up, master::kButtonDeadman},
+                 {8.0, up, master::kButtonDeadman}};
+  TeleopStack stack(c);
+  Session& s = stack.session();
+  RescanSettings settings;
+  settings.size = 120e-9;
+  settings.line_rate = 64.0;  // 64 lines in 1 s
+  SessionRescans rescans(s, stack.scan(), nullptr, c.afm, settings, {});
+  rescans.follow_dents(c.deformer);
+
+  slave::TipIndentation last{};
+  bool asked = false;
+  const Rescan* done = nullptr;
+  for (int i = 0; i < 8000 && done == nullptr; ++i) {
+    s.tick();
+    if (s.latest().indenting) last = s.latest().indentation;
+    if (!asked && s.latest().t > 3.0) {
+      rescans.request(rescans.rescanner().window_around(last.x0, last.y0), "dent");
+      asked = true;
+    }
+    done = rescans.poll();
+  }
+  ASSERT_TRUE(asked);
+  ASSERT_NE(done, nullptr) << "the rescan never finished";
+
+  // The rescans replayed the slave's own marks: the deepest pixel of each.
+  const deformation::SurfaceDeformer& slave_marks = *stack.deformer();
+  std::size_t deepest = 0;
+  for (std::size_t i = 0; i < slave_marks.deformed().data.size(); ++i)
+    if (slave_marks.deformed().data[i] < slave_marks.deformed().data[deepest]) deepest = i;
+  const std::size_t row = deepest / slave_marks.deformed().xres, col = deepest % slave_marks.deformed().xres;
+  const double x = slave_marks.deformed().x_of_col(col), y = slave_marks.deformed().y_of_row(row);
+  const double slave_dent = slave_marks.scan().at(row, col) - slave_marks.deformed().at(row, col);
+  const double replayed = rescans.substrate().at(row, col);
+  std::printf("slave's dent %.3f nm at %.1f, %.1f nm, replayed %.3f nm\n", 1e9 * slave_dent, 1e9 * x, 1e9 * y,
+              -1e9 * replayed);
+  ASSERT_GT(slave_dent, 0.1e-9) << "the press left no mark to image";
+  EXPECT_NEAR(-replayed, slave_dent, 0.02 * slave_dent);
+
+  // The image shows it, as deep as the tip dilation of the dented flat lets
+  // it: against the same rescan of the undented flat, whose z loop errors
+  // (the landing line, the lag) are the same.
+  const imaging::ScanWindow& w = done->window;
+  Rescanner undented(c.afm, stack.scan(), {}, settings);
+  const Rescan& flat_image = undented.rescan(stack.scan(), {}, w, done->t_start, "flat");
+  imaging::TipSource tip;
+  tip.model = settings.tip;
+  const surface::HeightMap ideal =
+      imaging::world_image(rescans.substrate(), {}, w, done->height.xres, done->height.yres, tip);
+  const double expected = -height_at(ideal, w, x, y);
+  const double imaged = height_at(flat_image.height, w, x, y) - height_at(done->height, w, x, y);
+  std::printf("dent imaged %.3f nm, ideal image %.3f nm\n", 1e9 * imaged, 1e9 * expected);
+  EXPECT_GT(expected, 0.5 * slave_dent);
+  EXPECT_NEAR(imaged, expected, 0.2 * expected);
+  std::filesystem::remove(flat);
+}
+
+}  // namespace
+}  // namespace telenano::runtime
