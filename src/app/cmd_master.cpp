@@ -93,6 +93,7 @@ nlohmann::json rescans_json(const std::vector<net::MasterRescan>& rescans) {
                     {"detected", r.update.detected},
                     {"moved", r.update.moved},
                     {"appeared", r.update.appeared},
+                    {"untracked_px", r.update.untracked},
                     {"vanished", r.update.vanished},
                     {"largest_move_m", r.update.largest_move}});
   return list;

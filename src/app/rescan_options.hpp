@@ -73,6 +73,7 @@ inline void add_rescans_json(nlohmann::json& doc, const runtime::SessionRescans&
                     {"detected", s.update.detected},
                     {"moved", s.update.moved},
                     {"appeared", s.update.appeared},
+                    {"untracked_px", s.update.untracked},
                     {"vanished", s.update.vanished},
                     {"largest_move_m", s.update.largest_move}});
   }

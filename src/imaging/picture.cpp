@@ -59,17 +59,49 @@ void Picture::mark_changed(double x0, double y0, double x1, double y1) {
   }
 }
 
-RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanWindow& window, double t) {
+RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanWindow& window, double t,
+                                   const std::vector<std::uint8_t>* tracked) {
   height.validate("rescan");
   const ScanWindow w = resolve_window(window, substrate_);
   if (std::abs(height.xreal - w.width) > 1e-9 * w.width || std::abs(height.yreal - w.height) > 1e-9 * w.height) {
     throw InvalidParameter("rescan", fmt::format("{:g} x {:g} m", height.xreal, height.yreal),
                            fmt::format("must be the window's {:g} x {:g} m", w.width, w.height));
   }
+  if (tracked != nullptr && tracked->size() != height.data.size()) {
+    throw InvalidParameter("rescan", fmt::format("{} tracked flags", tracked->size()),
+                           fmt::format("must be one per pixel ({})", height.data.size()));
+  }
+  // Whether a line followed the surface at (x, y) of the window [m]: its nearest pixel's flag.
+  const auto followed = [&](double x, double y) {
+    if (tracked == nullptr) return true;
+    const auto index = [](double v, std::size_t n) {
+      return v > 0.0 ? std::min(static_cast<std::size_t>(v), n - 1) : std::size_t{0};
+    };
+    const std::size_t c = index(x / height.dx(), height.xres);
+    const std::size_t r = index((height.yreal - y) / height.dy(), height.yres);
+    return (*tracked)[r * height.xres + c] != 0;
+  };
+  // Where no line followed, the picture keeps what it had: the image holds
+  // its substrate there, so that a parachute's tail is no particle.
+  RescanUpdate u;
+  surface::HeightMap image = height;
+  if (tracked != nullptr) {
+    for (std::size_t r = 0; r < image.yres; ++r) {
+      for (std::size_t c = 0; c < image.xres; ++c) {
+        if ((*tracked)[r * image.xres + c] != 0) continue;
+        image.set(r, c, surface::height_bilinear(substrate_, w.x0 + image.x_of_col(c), w.y0 + image.y_of_row(r)));
+        ++u.untracked;
+      }
+    }
+  }
   // The particles in the image, as stored (its heights are frame S's).
   objects::DetectOptions opt;
   opt.levelling = objects::DetectLevelling::kNone;
-  const objects::Detection d = objects::detect_particles(height, opt, "rescan");
+  objects::Detection d = objects::detect_particles(image, opt, "rescan");
+  if (d.min_height < p_.min_height) {  // the noise's own cut is the higher one otherwise
+    opt.min_height = p_.min_height;
+    d = objects::detect_particles(image, opt, "rescan");
+  }
   const surface::HeightMap filled = objects::fill_substrate(d);
   const objects::DetectedScene found = objects::detected_scene(d, filled, p_.material);
 
@@ -79,7 +111,7 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
     if (y < w.y0 || y > w.y0 + w.height) continue;
     for (std::size_t c = 0; c < substrate_.xres; ++c) {
       const double x = substrate_.x_of_col(c);
-      if (x < w.x0 || x > w.x0 + w.width) continue;
+      if (x < w.x0 || x > w.x0 + w.width || !followed(x - w.x0, y - w.y0)) continue;
       substrate_.set(r, c, surface::height_bilinear(filled, x - w.x0, y - w.y0));
     }
   }
@@ -94,14 +126,14 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
     });
     if (!on_rod) fresh.push_back(s);
   }
-  RescanUpdate u;
   u.detected = fresh.size();
   // Known spheres in the window and those found, paired closest first.
   std::vector<objects::Sphere> kept;
   std::vector<std::size_t> known;
   for (std::size_t k = 0; k < scene_.spheres.size(); ++k) {
     const objects::Sphere& old = scene_.spheres[k];
-    if (inside(w, old.centre_S.x(), old.centre_S.y())) {
+    // One where no line followed is not seen again, nor gone.
+    if (inside(w, old.centre_S.x(), old.centre_S.y()) && followed(old.centre_S.x() - w.x0, old.centre_S.y() - w.y0)) {
       known.push_back(k);
     } else {
       kept.push_back(old);
@@ -140,7 +172,7 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
     for (std::size_t c = 0; c < cells_x_; ++c) {
       const double x = (static_cast<double>(c) + 0.5) * substrate_.xreal / static_cast<double>(cells_x_);
       const double y = (1.0 - (static_cast<double>(r) + 0.5) / static_cast<double>(cells_y_)) * substrate_.yreal;
-      if (!inside(w, x, y)) continue;
+      if (!inside(w, x, y) || !followed(x - w.x0, y - w.y0)) continue;
       imaged_[r * cells_x_ + c] = t;
       changed_[r * cells_x_ + c] = 0;
     }

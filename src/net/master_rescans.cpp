@@ -243,11 +243,12 @@ void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapsh
           r.shift = current_shift_;
           r.xres = m.xres;
           r.yres = m.yres;
-          surface::HeightMap image = rescan_image(m);
+          std::vector<std::uint8_t> tracked;
+          surface::HeightMap image = rescan_image(m, &tracked);
           for (auto& v : image.data) v = static_cast<surface::Sample>(v + current_shift_.z());
           {
             std::lock_guard<std::mutex> lock(mutex_);
-            r.update = picture_.apply_rescan(image, r.window, s.t);
+            r.update = picture_.apply_rescan(image, r.window, s.t, &tracked);
           }
           // The station answers as its scan ends: its middle was half its
           // length before, on the master's clock.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "telenano/core/error.hpp"
 
@@ -111,15 +112,27 @@ bool valid_rescan_image(const RescanResultMessage& m, double xreal, double yreal
     return false;
   if (m.xres < 8 || m.xres > 1024 || m.yres < 8 || m.yres > 1024) return false;
   if (m.heights.size() != static_cast<std::size_t>(m.xres) * m.yres) return false;
-  return std::all_of(m.heights.begin(), m.heights.end(), [](float h) { return std::isfinite(h); });
+  // NaN: no height there (the tip had lost the surface); some must be heights.
+  return std::none_of(m.heights.begin(), m.heights.end(), [](float h) { return std::isinf(h); }) &&
+         std::any_of(m.heights.begin(), m.heights.end(), [](float h) { return std::isfinite(h); });
 }
 
 imaging::ScanWindow rescan_window(const RescanResultMessage& m) noexcept { return {m.x0, m.y0, m.width, m.height}; }
 
-surface::HeightMap rescan_image(const RescanResultMessage& m) {
+surface::HeightMap rescan_image(const RescanResultMessage& m, std::vector<std::uint8_t>* tracked) {
   surface::HeightMap h = surface::make_height_map(m.xres, m.yres, m.width, m.height);
   h.title = "Z sensor (trace and retrace)";
   std::copy(m.heights.begin(), m.heights.end(), h.data.begin());
+  // No height: the image's lowest, which adds no feature (the picture keeps its own there).
+  float lowest = std::numeric_limits<float>::infinity();
+  for (float v : h.data)
+    if (std::isfinite(v)) lowest = std::min(lowest, v);
+  if (tracked != nullptr) tracked->assign(h.data.size(), 1);
+  for (std::size_t i = 0; i < h.data.size(); ++i) {
+    if (std::isfinite(h.data[i])) continue;
+    h.data[i] = lowest;
+    if (tracked != nullptr) (*tracked)[i] = 0;
+  }
   return h;
 }
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 
 namespace telenano::net {
 
@@ -53,7 +54,7 @@ void StationRescans::image(const RescanRequestMessage& q, std::uint64_t since, c
   try {
     rescanner_.set_raster(q.px, q.line_rate);
     const runtime::Rescan& r = rescanner_.rescan(scan_, world, {q.x0, q.y0, q.width, q.height}, t, q.reason);
-    const surface::HeightMap h = runtime::rescan_height(r.result);
+    const surface::HeightMap& h = r.height;
     result_ = {};
     result_.session = session_;
     result_.master_session = q.session;
@@ -69,6 +70,9 @@ void StationRescans::image(const RescanRequestMessage& q, std::uint64_t since, c
     result_.xres = static_cast<std::uint32_t>(h.xres);
     result_.yres = static_cast<std::uint32_t>(h.yres);
     result_.heights.assign(h.data.begin(), h.data.end());
+    // No height where the tip had lost the surface on both lines (the wire's NaN).
+    for (std::size_t i = 0; i < r.tracked.size(); ++i)
+      if (r.tracked[i] == 0) result_.heights[i] = std::numeric_limits<float>::quiet_NaN();
     result_.detected = static_cast<std::uint32_t>(r.update.detected);
     result_.moved = static_cast<std::uint32_t>(r.update.moved);
     result_.appeared = static_cast<std::uint32_t>(r.update.appeared);

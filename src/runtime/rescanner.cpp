@@ -28,11 +28,25 @@ void check_rescan_settings(const RescanSettings& settings) {
 
 }  // namespace
 
-surface::HeightMap rescan_height(const slave::ScanResult& result) {
+surface::HeightMap rescan_height(const slave::ScanResult& result, std::vector<std::uint8_t>* tracked) {
   surface::HeightMap height = result.channels[slave::kZSensorTrace];
   const surface::HeightMap& back = result.channels[slave::kZSensorRetrace];
+  const surface::HeightMap& err = result.channels[slave::kErrorTrace];
+  const surface::HeightMap& err_back = result.channels[slave::kErrorRetrace];
+  if (tracked != nullptr) tracked->assign(height.data.size(), 1);
+  // A line has lost the surface where its error is within a fifth of the
+  // tip's free value: the lever carries under a fifth of its setpoint load
+  // (or swings at over 80 % of the way to free), 5 noise SDs from tracking
+  // at the defaults. free_error 0 (a hand-made result): it always follows.
+  const auto follows = [&](double e) { return !(result.free_error != 0.0 && e / result.free_error > 0.8); };
   for (std::size_t i = 0; i < height.data.size(); ++i) {
-    height.data[i] = static_cast<surface::Sample>(0.5 * (static_cast<double>(height.data[i]) + back.data[i]));
+    const double there = height.data[i], back_there = back.data[i];
+    const bool a = follows(err.data[i]), b = follows(err_back.data[i]);
+    // Off the surface the z sensor reads too high, never too low: the lower
+    // of the two bounds it where neither line followed.
+    const double h = a && b ? 0.5 * (there + back_there) : a ? there : b ? back_there : std::min(there, back_there);
+    height.data[i] = static_cast<surface::Sample>(h);
+    if (tracked != nullptr && !a && !b) (*tracked)[i] = 0;
   }
   return height;
 }
@@ -112,10 +126,10 @@ const Rescan& Rescanner::rescan(const surface::HeightMap& substrate, const objec
   r.result = slave::raster_scan(image, inst, p);
   r.seconds = r.result.seconds_simulated;
   // The picture takes the mean of trace and retrace: their lags (the z
-  // loop's and the x servo's) are equal and opposite.
-  r.height = rescan_height(r.result);
+  // loop's and the x servo's) are equal and opposite; not where the tip lost the surface.
+  r.height = rescan_height(r.result, &r.tracked);
   r.height.title = "Height (z sensor, trace and retrace)";
-  r.update = picture_.apply_rescan(r.height, w, t + r.seconds);
+  r.update = picture_.apply_rescan(r.height, w, t + r.seconds, &r.tracked);
   rescans_.push_back(std::move(r));
   return rescans_.back();
 }

@@ -65,6 +65,8 @@ class ZLoop {
   double offset() const noexcept { return tapping_ ? -setpoint_ : setpoint_; }
   double amplitude_bandwidth() const noexcept { return amplitude_bandwidth_; }
   double setpoint_signal() const noexcept { return setpoint_; }
+  // The error channel with the tip off the surface: no deflection, or the free amplitude.
+  double free_error() const noexcept { return tapping_ ? a0_ - setpoint_ : -kz_ * setpoint_; }
   void set_gains(double kp, double ki) noexcept {
     kp_ = kp;
     ki_ = ki;
@@ -223,6 +225,7 @@ ScanResult raster_scan(const surface::HeightMap& world, const SimulatedAfmParame
   r.sample_rate = 1.0 / dt;
   r.bandwidth = fc;
   r.setpoint = loop.setpoint_signal();
+  r.free_error = loop.free_error();
   const double x_left = -cx, y_top = cy - 0.5 * world.dy();
   // Then one line's time to move to the first line's start and settle.
   const std::size_t landing = 2 * n_half;

@@ -111,8 +111,21 @@ TEST(RescanValidator, AnImageIsTakenOnlyWhenItsSizeAndHeightsAreConsistent) {
   bad.heights.pop_back();
   EXPECT_FALSE(valid_rescan_image(bad, 2e-6, 2e-6));
   bad = m;
-  bad.heights[3] = std::numeric_limits<float>::quiet_NaN();
+  bad.heights[3] = std::numeric_limits<float>::infinity();
   EXPECT_FALSE(valid_rescan_image(bad, 2e-6, 2e-6));
+  // NaN: no height there (the tip had lost the surface); the image takes its lowest, untracked.
+  RescanResultMessage gap = m;
+  gap.heights[3] = std::numeric_limits<float>::quiet_NaN();
+  gap.heights[4] = 0.5e-9f;
+  EXPECT_TRUE(valid_rescan_image(gap, 2e-6, 2e-6));
+  std::vector<std::uint8_t> tracked;
+  const surface::HeightMap g = rescan_image(gap, &tracked);
+  ASSERT_EQ(tracked.size(), 16u * 8u);
+  EXPECT_EQ(tracked[3], 0);
+  EXPECT_EQ(tracked[4], 1);
+  EXPECT_EQ(g.data[3], 0.5e-9f);
+  bad.heights.assign(16 * 8, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_FALSE(valid_rescan_image(bad, 2e-6, 2e-6)) << "no height at all";
   bad = m;
   bad.x0 = 1.9e-6;
   EXPECT_FALSE(valid_rescan_image(bad, 2e-6, 2e-6));
@@ -318,7 +331,11 @@ TEST(Rescan, AfterAPushTheStationsImageShowsTheSphereWhereItWent) {
   const RescanResultMessage r = ask(requests, results, q);
   ASSERT_EQ(r.status, 0);
   ASSERT_TRUE(valid_rescan_image(r, 2e-6, 2e-6));
-  const imaging::RescanUpdate u = picture.apply_rescan(rescan_image(r), rescan_window(r), r.t_start + r.seconds);
+  std::vector<std::uint8_t> tracked;
+  const surface::HeightMap image = rescan_image(r, &tracked);
+  const imaging::RescanUpdate u = picture.apply_rescan(image, rescan_window(r), r.t_start + r.seconds, &tracked);
+  for (const auto& sp : picture.scene().spheres)
+              u.vanished);
   ASSERT_EQ(picture.scene().spheres.size(), 1u);
   const Vec3 seen = picture.scene().spheres[0].centre_S;
   const double px = q.width / 32.0;

@@ -1,7 +1,11 @@
+// What a rescan images and what the picture takes: a plastic session's
+// dents, and not a fast scan's parachutes.
+//
 // A plastic session's dents in its rescans: the scripted operator presses
 // the tip into a flat substrate and lifts it; a rescan over the spot then
 // images the mark the slave made (and feels), as the ideal image of the
 // dented substrate predicts it.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,7 +40,7 @@ TEST(SessionRescans, APlasticSessionsRescanImagesTheDentTheSlaveMade) {
   c.session.realtime = false;
   // Down 40 nm at the tip: 35 nm of cantilever, 280 nN at 8 N/m; then up.
   const Vec3 down(0.0, -40e-9 / c.position_scale, 0.0);  // the device's y is the slave's z
-  const Vec3 up(0.0, 30e-9 / c.position_scale, 0.0);    // well off the surface: the tip lets go
+  const Vec3 up(0.0, 30e-9 / c.position_scale, 0.0);     // well off the surface: the tip lets go
   c.waypoints = {{0.0, Vec3::Zero(), master::kButtonDeadman},
                  {1.0, down, master::kButtonDeadman},
                  {1.3, down, master::kButtonDeadman},
@@ -95,6 +99,41 @@ TEST(SessionRescans, APlasticSessionsRescanImagesTheDentTheSlaveMade) {
   EXPECT_GT(expected, 0.5 * slave_dent);
   EXPECT_NEAR(imaged, expected, 0.2 * expected);
   std::filesystem::remove(flat);
+}
+
+// A rescan too fast for the z loop: at 64 lines/s the tip parachutes off a
+// 50 nm sphere for the rest of its lines, and lands on the window's first
+// line late (it starts over the window's centre, on the sphere). The
+// picture takes neither tail for a particle: one sphere, where it is.
+TEST(Rescanner, AFastRescansParachutesAreNoParticles) {
+  const surface::HeightMap flat = surface::make_height_map(128, 128, 2e-6, 2e-6);
+  objects::Scene scene;
+  scene.spheres.push_back({Vec3(1e-6, 1e-6, 25e-9), 25e-9, "gold"});
+  RescanSettings settings;
+  settings.px = 32;
+  settings.line_rate = 64.0;
+  Rescanner rescanner(test::quiet_afm_parameters(), flat, scene, settings);
+  const Rescan& r = rescanner.rescan(flat, scene, rescanner.window_around(1e-6, 1e-6), 0.0, "fast");
+  const std::size_t lost = static_cast<std::size_t>(std::count(r.tracked.begin(), r.tracked.end(), 0));
+  std::printf("%zu of %zu px without a line on the surface; %zu found\n", lost, r.tracked.size(), r.update.detected);
+  EXPECT_GT(lost, 10u) << "the scan was meant to be too fast for its z loop";
+  EXPECT_EQ(r.update.untracked, lost);
+  ASSERT_EQ(rescanner.picture().scene().spheres.size(), 1u);
+  EXPECT_EQ(r.update.appeared, 0u);
+  const Vec3 seen = rescanner.picture().scene().spheres[0].centre_S;
+  const double px = r.window.width / 32.0;
+  EXPECT_NEAR(seen.x(), 1e-6, 2.0 * px);  // the lag at 38 um/s shifts its apex, trace and retrace alike
+  EXPECT_NEAR(seen.y(), 1e-6, px);
+  // Where no line followed, the picture kept the flat (the tails stood 10 to 40 nm high;
+  // the flat's pixels there border the ones the image updated).
+  double highest = 0.0;
+  for (std::size_t i = 0; i < r.tracked.size(); ++i) {
+    if (r.tracked[i] != 0) continue;
+    const double x = r.window.x0 + r.height.x_of_col(i % r.height.xres),
+                 y = r.window.y0 + r.height.y_of_row(i / r.height.xres);
+    highest = std::max(highest, surface::height_bilinear(rescanner.picture().substrate(), x, y));
+  }
+  EXPECT_LT(highest, 1e-9);
 }
 
 }  // namespace

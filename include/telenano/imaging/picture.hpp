@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,7 @@ struct RescanUpdate {
   std::size_t appeared = 0;   // spheres found where none was known
   std::size_t vanished = 0;   // known spheres in the window no longer found
   double largest_move = 0.0;  // [m]
+  std::size_t untracked = 0;  // image pixels where the tip had lost the surface, not taken
 };
 
 struct PictureParameters {
@@ -31,6 +33,10 @@ struct PictureParameters {
   // first. A push moves a sphere by up to a few hundred nm between rescans
   // (push-particle: 300 nm, 12 radii).
   double match_radii = 20.0;
+  // Grains lower than this are not spheres [m]: a 2 nm nanoparticle, the
+  // smallest the paper's systems push, is 2 nm high; below it lie the z
+  // loop's residues where a line lands again after parachuting.
+  double min_height = 1.5e-9;
 };
 
 class Picture {
@@ -64,9 +70,13 @@ class Picture {
   // are found (objects/detect.hpp) and become the window's spheres; the
   // image without them becomes the window's substrate; its cells are new.
   // Rods are kept as they were: they are not found in images yet, and their
-  // grains are not taken for spheres. Throws InvalidParameter naming
-  // "rescan" when the image is not the window's or leaves the scan.
-  RescanUpdate apply_rescan(const surface::HeightMap& height, const ScanWindow& window, double t);
+  // grains are not taken for spheres. `tracked` (optional, one flag per
+  // pixel, runtime::rescan_height's) marks where a line followed the
+  // surface; elsewhere the picture keeps its substrate, spheres and ages.
+  // Throws InvalidParameter naming "rescan" when the image is not the
+  // window's, leaves the scan, or the flags are not one per pixel.
+  RescanUpdate apply_rescan(const surface::HeightMap& height, const ScanWindow& window, double t,
+                            const std::vector<std::uint8_t>* tracked = nullptr);
 
  private:
   PictureParameters p_;

@@ -12,6 +12,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <vector>
 
 #include "telenano/imaging/world_image.hpp"
 #include "telenano/net/messages.hpp"
@@ -81,11 +82,14 @@ class RescanValidator {
 };
 
 // A result an image can be taken from: done, its window finite, > 0 and
-// inside xreal x yreal [m], xres x yres in [8, 1024] px with as many finite
-// heights. False for anything else (a refusal included).
+// inside xreal x yreal [m], xres x yres in [8, 1024] px with as many
+// heights, none infinite and some finite (NaN: none there). False for
+// anything else (a refusal included).
 bool valid_rescan_image(const RescanResultMessage& m, double xreal, double yreal) noexcept;
 // Its window and its image (valid_rescan_image first).
 imaging::ScanWindow rescan_window(const RescanResultMessage& m) noexcept;
-surface::HeightMap rescan_image(const RescanResultMessage& m);
+// A NaN height (the tip had lost the surface there) is given the image's
+// lowest and a 0 in `tracked` (when given: one flag per pixel).
+surface::HeightMap rescan_image(const RescanResultMessage& m, std::vector<std::uint8_t>* tracked = nullptr);
 
 }  // namespace telenano::net

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,21 +37,25 @@ struct RescanSettings {
 };
 
 struct Rescan {
-  std::size_t index = 0;       // from 1
-  std::string reason;          // "tip", "object 3", "rectangle", "after push", "reference"
-  imaging::ScanWindow window;  // frame S as the stage saw it [m]
-  double t_start = 0.0;        // loop time [s]
-  double seconds = 0.0;        // the scan's length [s]
-  Vec3 drift = Vec3::Zero();   // the drift the feed-forward had not taken out when it started [m]
-  slave::ScanResult result;    // its channels
-  surface::HeightMap height;   // what the picture took: the mean of the z sensor's trace and retrace
+  std::size_t index = 0;              // from 1
+  std::string reason;                 // "tip", "object 3", "rectangle", "after push", "reference"
+  imaging::ScanWindow window;         // frame S as the stage saw it [m]
+  double t_start = 0.0;               // loop time [s]
+  double seconds = 0.0;               // the scan's length [s]
+  Vec3 drift = Vec3::Zero();          // the drift the feed-forward had not taken out when it started [m]
+  slave::ScanResult result;           // its channels
+  surface::HeightMap height;          // what the picture took: the mean of the z sensor's trace and retrace
+  std::vector<std::uint8_t> tracked;  // per pixel of `height`: 1 where a line followed the surface
   imaging::RescanUpdate update;
 };
 
 // The height image a picture takes from a rescan: the mean of the z
 // sensor's trace and retrace, whose lags (the z loop's, the x servo's) are
-// equal and opposite.
-surface::HeightMap rescan_height(const slave::ScanResult& result);
+// equal and opposite. Where one line's error channel shows the tip off the
+// surface (parachuting after a tall feature, or a landing not yet done at a
+// fast line rate), the other line's height; where both do, the lower one,
+// and `tracked` (when given: 1 per pixel where a line followed) has 0 there.
+surface::HeightMap rescan_height(const slave::ScanResult& result, std::vector<std::uint8_t>* tracked = nullptr);
 
 // A square window of side `size` [m] centred on (x, y) in S [m], moved
 // inside a scan of xreal x yreal [m] (and cut to it when larger).

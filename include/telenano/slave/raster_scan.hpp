@@ -79,9 +79,13 @@ struct ScanResult {
   std::vector<surface::HeightMap> channels;  // kScanChannels maps, the world's size and frame
   double seconds_simulated = 0.0;            // the frame and the landing before it [s]
   std::size_t loop_steps = 0;
-  double sample_rate = 0.0;         // the loop's sample rate as run [Hz]
-  double bandwidth = 0.0;           // f_c as run [Hz]
-  double setpoint = 0.0;            // as run: [N] (contact) or [m] amplitude (tapping)
+  double sample_rate = 0.0;  // the loop's sample rate as run [Hz]
+  double bandwidth = 0.0;    // f_c as run [Hz]
+  double setpoint = 0.0;     // as run: deflection [m] (contact) or amplitude [m] (tapping)
+  // The error channels' value with the tip off the surface (-the setpoint
+  // force [N], or A0 - A_sp [m]): where a line reads near it, the tip had
+  // lost the surface (parachuting) and the height there is not the surface's.
+  double free_error = 0.0;
   std::uint64_t travel_clamps = 0;  // loop steps in which the z stroke hit its travel
 };
 
