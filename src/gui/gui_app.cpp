@@ -76,6 +76,7 @@ runtime::TeleopStack* GuiApp::stack() noexcept { return own_ ? &own_->stack() : 
 void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDeformer> display) {
   display_deformer_ = std::move(display);
   session_ = &session;
+  show_eroded_ = false;  // the new session's surface replaces the Tip panel's reconstruction
   renderer_.set_surface(session.scan());
   shown_ = session.scan();
   const runtime::SessionRescans* r = session.rescans();
@@ -271,6 +272,7 @@ void GuiApp::frame(const GuiInput& input, int width, int height, double fb_scale
   if (std::isfinite(dt) && dt > 0.0) frame_times_.record(static_cast<std::int64_t>(dt * 1e9));
   follow_session();
   follow_rescans();
+  follow_tip();
   follow_experiment();
   handle_input(input, dt);
   const ViewRect v = view_rect(width_, height_);

@@ -89,8 +89,14 @@ void GuiApp::extend_paths(const objects::Scene& now) {
 
 // The session's objects as the view draws them: the picture's (the objects
 // as last imaged) when the session rescans, else, or with "Show the live
-// objects", the slave's as the feed gives them.
+// objects", the slave's as the feed gives them. None over the Tip panel's
+// reconstruction, an image of the bare surface.
 void GuiApp::show_objects() {
+  if (show_eroded_) {
+    scene_.objects.clear();
+    scene_.object_paths.clear();
+    return;
+  }
   // The panel's scene, which holds the session's objects as last taken: the
   // view and the panel show the same moment (a second take could be newer).
   const std::vector<viewer::ObjectGlyph> live =

@@ -153,8 +153,10 @@ bool GuiApp::handle_rectangle(const GuiInput& in) {
 
 // The renderer's heights in `rect`: the picture's substrate with the dents
 // the display deformer holds (its deformed scan less the scan), or the
-// deformed scan itself when the session has no picture.
+// deformed scan itself when the session has no picture. Nothing while the
+// view shows the Tip panel's reconstruction (its way back uploads it all).
 void GuiApp::upload_shown(const deformation::PixelRect& rect) {
+  if (show_eroded_) return;
   const surface::HeightMap& dented = display_deformer_->deformed();
   const runtime::SessionRescans* r = rescans();
   const surface::HeightMap* pic = r != nullptr ? &r->rescanner().picture().substrate() : nullptr;

@@ -10,8 +10,9 @@
 // Threads: the GUI thread owns this object and is the session's control and
 // viewer thread (post, recorder attach/detach, latest, pop_deformation). The
 // haptic thread never waits for it. An experiment runs on a thread of its
-// own (GuiExperimentRunner) with a stack of its own; the GUI thread polls it
-// every frame.
+// own (GuiExperimentRunner) with a stack of its own, the Tip panel's blind
+// estimate and erosion on the tip worker's (GuiTipWorker) on copies of
+// their image; the GUI thread polls both every frame.
 //
 // Errors: a setting the stack refuses (a missing file, a bad value) is shown
 // as a message in the GUI; the session that was running keeps running.
@@ -26,6 +27,7 @@
 #include "telenano/gui/gui_experiment.hpp"
 #include "telenano/gui/gui_session.hpp"
 #include "telenano/gui/gui_settings.hpp"
+#include "telenano/gui/gui_tip.hpp"
 #include "telenano/gui/object_editor.hpp"
 #include "telenano/gui/scrolling_series.hpp"
 #include "telenano/runtime/loop_stats.hpp"
@@ -141,6 +143,32 @@ class GuiApp {
   bool show_age() const noexcept { return show_age_; }
   void set_show_age(bool show) noexcept { show_age_ = show; }
 
+  // The Tip panel (docs/gui.md, "Tip"): its fields, and its buttons.
+  // "Estimate tip" and "Erode" take a copy of the fields' source image and
+  // start the job on the worker's thread; false with error() when there is
+  // no such image (no rescan yet, a file that does not read), the model
+  // tip is refused, or a job is going. A job's own failure (a tip wider
+  // than the image) reaches error() in the frame it ends. A finished
+  // erosion is shown in the view at once.
+  TipFields& tip_fields() noexcept { return tip_fields_; }
+  const GuiTipWorker& tip_worker() const noexcept { return tip_worker_; }
+  bool start_tip_estimate();
+  bool start_erosion();
+  // The view shows the last erosion's reconstruction instead of the
+  // session's surface (and its uncertain cells washed gray when tinted);
+  // false with error() when there is none or it cannot be shown.
+  bool reconstruction_shown() const noexcept { return show_eroded_; }
+  bool set_show_reconstruction(bool show);
+  bool tint_uncertain() const noexcept { return tint_uncertain_; }
+  void set_tint_uncertain(bool tint) noexcept { tint_uncertain_ = tint; }
+  // Writes tip.gsf (the estimate), model-tip.gsf (the model tip, when the
+  // last erosion used it), eroded.gsf and certainty.gsf (the last erosion)
+  // into `folder`, made when missing; false with error() when nothing is
+  // there to save or a file cannot be written. tip_status() then says what
+  // was written.
+  bool save_tip_results(const std::string& folder);
+  const std::string& tip_status() const noexcept { return tip_status_; }
+
   // Starts / stops recording the session into `path`; failures go to error().
   bool start_recording(const std::string& path);
   void stop_recording();
@@ -223,6 +251,11 @@ class GuiApp {
   void upload_shown(const deformation::PixelRect& rect);
   void show_age_grid();
   bool picture_shown() noexcept { return rescans() != nullptr && !show_live_; }
+  void panel_tip();
+  void tip_results();
+  void follow_tip();
+  const surface::HeightMap* tip_source_rescan();
+  std::optional<surface::HeightMap> tip_source(std::string& what);
   void experiment_results();
   void follow_experiment();
   void panel_loop_times();
@@ -289,6 +322,14 @@ class GuiApp {
   std::string run_out_;             // the folder of the run started last
   bool experiments_open_ = false;   // open the panel's header at the next frame (a run started)
   bool scroll_to_results_ = false;  // scroll the column to the results at the next frame (a run ended)
+
+  // The Tip panel and the reconstruction in the view.
+  TipFields tip_fields_;
+  bool show_eroded_ = false;    // the renderer holds the last erosion's reconstruction
+  bool tint_uncertain_ = true;  // wash its uncertain cells gray
+  viewer::AgeGrid uncertain_;   // those cells, as the age overlay draws stale ones
+  std::string tip_status_;      // what "Save" wrote
+  GuiTipWorker tip_worker_;     // last: destroyed (its job waited for) first
 };
 
 }  // namespace telenano::gui
