@@ -195,6 +195,27 @@ void GuiApp::panel_scaling() {
     apply(edit_);
   }
   ImGui::EndDisabled();
+  scaling_advice();
+}
+
+// The advisor's figures for the settings being edited (runtime/stack_advice.hpp).
+void GuiApp::scaling_advice() {
+  const runtime::StackConfig& c = edit_.stack;
+  try {
+    const control::ScalingAdvice a = runtime::stack_scaling_advice(c, zwidth_cache_.get(c).k_max);
+    const ImVec4 warn(1.0f, 0.45f, 0.2f, 1.0f);
+    const ImVec4 ok = ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
+    ImGui::TextColored(a.stiffness_exceeded ? warn : ok, "felt %.3g N/m, device range %.3g N/m (margin %.2g)",
+                       a.felt_stiffness, a.k_max, a.margin);
+    ImGui::TextColored(a.force_exceeded ? warn : ok, "largest force %.3g N, device peak %.3g N", a.max_force,
+                       a.device_peak_force);
+    ImGui::TextColored(ok, "force resolution %.2g N at the hand", a.force_resolution);
+    ImGui::PushStyleColor(ImGuiCol_Text, warn);
+    for (const std::string& w : a.warnings) ImGui::TextWrapped("%s", w.c_str());
+    ImGui::PopStyleColor();
+  } catch (const Error& e) {
+    ImGui::TextDisabled("scaling advice: %s", e.what());
+  }
 }
 
 void GuiApp::panel_device() {

@@ -31,6 +31,7 @@
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/session_rescans.hpp"
+#include "telenano/runtime/stack_advice.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/viewer/image_texture.hpp"
 #include "telenano/viewer/renderer.hpp"
@@ -208,6 +209,7 @@ class GuiApp {
   void panel_view();
   void panel_probe();
   void panel_scaling();
+  void scaling_advice();
   void panel_device();
   void panel_recording();
   void panel_objects();
@@ -242,8 +244,9 @@ class GuiApp {
   runtime::DurationHistogram frame_times_;
   Vec3 cursor_D_ = Vec3::Zero();
   bool deadman_ = true;
-  double kz_ = 1.0;            // cantilever normal stiffness [N/m] (tip position from the force)
-  double tip_radius_ = 30e-9;  // the stack's tip radius, shown in the probe panel [m]
+  runtime::ZWidthCache zwidth_cache_;  // the Scaling panel's device range, per device and rate
+  double kz_ = 1.0;                    // cantilever normal stiffness [N/m] (tip position from the force)
+  double tip_radius_ = 30e-9;          // the stack's tip radius, shown in the probe panel [m]
   std::string error_;
   std::string record_path_ = "session.tnrec";
   std::string surface_edit_;  // the surface field's text
