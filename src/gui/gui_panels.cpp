@@ -195,14 +195,16 @@ void GuiApp::panel_scaling() {
     apply(edit_);
   }
   ImGui::EndDisabled();
-  scaling_advice();
+  panel_scaling_advice();
 }
 
 // The advisor's figures for the settings being edited (runtime/stack_advice.hpp).
-void GuiApp::scaling_advice() {
+void GuiApp::panel_scaling_advice() {
   const runtime::StackConfig& c = edit_.stack;
+  shown_advice_.reset();
   try {
-    const control::ScalingAdvice a = runtime::stack_scaling_advice(c, zwidth_cache_.get(c).k_max);
+    const control::ScalingAdvice& a =
+        shown_advice_.emplace(runtime::stack_scaling_advice(c, zwidth_cache_.get(c).k_max));
     const ImVec4 warn(1.0f, 0.45f, 0.2f, 1.0f);
     const ImVec4 ok = ImGui::GetStyle().Colors[ImGuiCol_TextDisabled];
     ImGui::TextColored(a.stiffness_exceeded ? warn : ok, "felt %.3g N/m, device range %.3g N/m (margin %.2g)",

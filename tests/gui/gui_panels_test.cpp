@@ -57,6 +57,28 @@ TEST(GuiPanels, TheProbePanelsPlasticMarksTakeEffectOnApply) {
   EXPECT_TRUE(app.stack()->config().plastic_marks) << "the stack was rebuilt with them";
 }
 
+TEST(GuiPanels, TheScalingPanelShowsTheAdviceAndWarnsPastTheDevicesRange) {
+  TELENANO_REQUIRE_GL();
+  GuiHarness h;
+  GuiSettings s = test::small_gui_settings();
+  GuiApp app(s);
+  ASSERT_NE(app.stack(), nullptr) << app.error();
+  h.frame(app);
+  EXPECT_FALSE(app.shown_advice().has_value()) << "the panel is closed";
+  press(h, app, "Scaling and gains");  // the header opens
+  h.frame(app);
+  ASSERT_TRUE(app.shown_advice().has_value());
+  const double felt = s.stack.force_scale * s.stack.position_scale * 8.0;  // the paper's 8 N/m lever
+  EXPECT_NEAR(app.shown_advice()->felt_stiffness, felt, 0.01 * felt);
+  EXPECT_FALSE(app.shown_advice()->stiffness_exceeded);
+  s.stack.force_scale = 1e9;  // 8000 N/m felt: past a Touch's ~5000 N/m at 1 kHz
+  ASSERT_TRUE(app.apply(s)) << app.error();
+  h.frame(app);
+  ASSERT_TRUE(app.shown_advice().has_value());
+  EXPECT_TRUE(app.shown_advice()->stiffness_exceeded);
+  EXPECT_FALSE(app.shown_advice()->warnings.empty());
+}
+
 TEST(GuiPanels, TheDevicePanelPausesTheSessionAndHoldsTheDeadman) {
   TELENANO_REQUIRE_GL();
   GuiHarness h;

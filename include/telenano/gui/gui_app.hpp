@@ -173,6 +173,9 @@ class GuiApp {
   void clear_error() noexcept { error_.clear(); }
 
   const GuiSettings& settings() const noexcept { return settings_; }
+  // What the Scaling and gains panel showed last (runtime/stack_advice.hpp);
+  // empty before the panel was open or when the settings had no advice.
+  const std::optional<control::ScalingAdvice>& shown_advice() const noexcept { return shown_advice_; }
   // The GUI's own stack (nullptr when none could be built, or the session is external).
   runtime::TeleopStack* stack() noexcept;
   // The session shown: the stack's, or the external one (nullptr when none).
@@ -209,7 +212,7 @@ class GuiApp {
   void panel_view();
   void panel_probe();
   void panel_scaling();
-  void scaling_advice();
+  void panel_scaling_advice();
   void panel_device();
   void panel_recording();
   void panel_objects();
@@ -245,8 +248,9 @@ class GuiApp {
   Vec3 cursor_D_ = Vec3::Zero();
   bool deadman_ = true;
   runtime::ZWidthCache zwidth_cache_;  // the Scaling panel's device range, per device and rate
-  double kz_ = 1.0;                    // cantilever normal stiffness [N/m] (tip position from the force)
-  double tip_radius_ = 30e-9;          // the stack's tip radius, shown in the probe panel [m]
+  std::optional<control::ScalingAdvice> shown_advice_;
+  double kz_ = 1.0;            // cantilever normal stiffness [N/m] (tip position from the force)
+  double tip_radius_ = 30e-9;  // the stack's tip radius, shown in the probe panel [m]
   std::string error_;
   std::string record_path_ = "session.tnrec";
   std::string surface_edit_;  // the surface field's text
