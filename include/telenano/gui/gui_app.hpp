@@ -33,6 +33,7 @@
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/runtime/session_rescans.hpp"
+#include "telenano/runtime/stack_advice.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/viewer/image_texture.hpp"
 #include "telenano/viewer/renderer.hpp"
@@ -200,6 +201,9 @@ class GuiApp {
   void clear_error() noexcept { error_.clear(); }
 
   const GuiSettings& settings() const noexcept { return settings_; }
+  // What the Scaling and gains panel showed last (runtime/stack_advice.hpp);
+  // empty before the panel was open or when the settings had no advice.
+  const std::optional<control::ScalingAdvice>& shown_advice() const noexcept { return shown_advice_; }
   // The GUI's own stack (nullptr when none could be built, or the session is external).
   runtime::TeleopStack* stack() noexcept;
   // The session shown: the stack's, or the external one (nullptr when none).
@@ -236,6 +240,7 @@ class GuiApp {
   void panel_view();
   void panel_probe();
   void panel_scaling();
+  void panel_scaling_advice();
   void panel_device();
   void panel_recording();
   void panel_objects();
@@ -275,6 +280,8 @@ class GuiApp {
   runtime::DurationHistogram frame_times_;
   Vec3 cursor_D_ = Vec3::Zero();
   bool deadman_ = true;
+  runtime::ZWidthCache zwidth_cache_;  // the Scaling panel's device range, per device and rate
+  std::optional<control::ScalingAdvice> shown_advice_;
   double kz_ = 1.0;            // cantilever normal stiffness [N/m] (tip position from the force)
   double tip_radius_ = 30e-9;  // the stack's tip radius, shown in the probe panel [m]
   std::string error_;
