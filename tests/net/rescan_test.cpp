@@ -334,14 +334,13 @@ TEST(Rescan, AfterAPushTheStationsImageShowsTheSphereWhereItWent) {
   std::vector<std::uint8_t> tracked;
   const surface::HeightMap image = rescan_image(r, &tracked);
   const imaging::RescanUpdate u = picture.apply_rescan(image, rescan_window(r), r.t_start + r.seconds, &tracked);
-  for (const auto& sp : picture.scene().spheres)
-              u.vanished);
   ASSERT_EQ(picture.scene().spheres.size(), 1u);
   const Vec3 seen = picture.scene().spheres[0].centre_S;
   const double px = q.width / 32.0;
   std::printf("pushed %.1f nm; the image's sphere %.2f, %.2f nm off the station's (pixel %.2f nm)\n",
               (truth.x() - x0) * 1e9, (seen.x() - truth.x()) * 1e9, (seen.y() - truth.y()) * 1e9, px * 1e9);
   EXPECT_EQ(u.moved, 1u);
+  EXPECT_EQ(u.untracked, static_cast<std::size_t>(std::count(tracked.begin(), tracked.end(), 0)));
   EXPECT_EQ(r.moved, 1u) << "the station's own picture saw it too";
   EXPECT_NEAR(seen.x(), truth.x(), px);
   EXPECT_NEAR(seen.y(), truth.y(), px);
