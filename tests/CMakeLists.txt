@@ -52,6 +52,19 @@ endif()
 file(GLOB _cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*_test.cpp)
 # The stations' command line runs separately and alone (see SERIAL above).
 list(REMOVE_ITEM _cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/app/net_cli_test.cpp)
+# `master --gui` in process: the GUI over a master station and a slave
+# station on DDS, with the command's MasterGuiSession compiled in.
+list(REMOVE_ITEM _cli_tests ${CMAKE_CURRENT_SOURCE_DIR}/app/master_gui_rescan_test.cpp)
+if(TARGET telenano_net AND TARGET telenano_gui_tests)
+  add_executable(telenano_master_gui_tests app/master_gui_rescan_test.cpp
+                 ${PROJECT_SOURCE_DIR}/src/app/master_gui_session.cpp
+                 ${PROJECT_SOURCE_DIR}/src/app/master_gui_rescans.cpp)
+  target_include_directories(telenano_master_gui_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app)
+  target_link_libraries(telenano_master_gui_tests PRIVATE telenano::gui telenano::net telenano_test_support
+                        GTest::gtest_main telenano_options PkgConfig::IMGUI fmt::fmt)
+  gtest_discover_tests(telenano_master_gui_tests DISCOVERY_MODE PRE_TEST
+    PROPERTIES ENVIRONMENT "TELENANO_SAMPLES=${TELENANO_SAMPLES_DIR}" TIMEOUT 300 RUN_SERIAL TRUE)
+endif()
 if(TARGET telenano_net AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/app/net_cli_test.cpp)
   add_executable(telenano_net_cli_tests app/net_cli_test.cpp)
   target_link_libraries(telenano_net_cli_tests PRIVATE telenano_test_support GTest::gtest_main

@@ -106,9 +106,6 @@ void run_master(const MasterOptions& o) {
     throw InvalidParameter(!shot.empty() ? "--screenshot" : "--view-surface", !shot.empty() ? shot : o.view_surface,
                            "needs --gui");
   check_interval("--log-interval", o.log_interval, "no log");
-  if (o.gui && o.rescan.any())
-    throw InvalidParameter(o.rescan.after_push ? "--rescan-after-push" : "--rescan-every", "",
-                           "does not run with --gui over DDS yet");
   net::MasterStationParams p;
   p.stack = to_stack_config(o.stack);
   p.stack.require_deadman = !o.no_deadman;
@@ -120,7 +117,10 @@ void run_master(const MasterOptions& o) {
   p.fade = o.fade;
   p.connect_timeout = o.connect_timeout;
   p.publish_state = !o.gui;  // the GUI is then the session's viewer-thread reader
-  p.rescans = o.rescan.any();
+  // In the GUI the Rescan panel asks for rescans whatever the flags say.
+  p.rescans = o.rescan.any() || o.gui;
+  p.poll_rescans = !o.gui;  // the GUI's thread polls them, once a frame
+  p.local_scan = o.view_surface;
   if (p.rescans) {
     const runtime::RescanPolicy policy = o.rescan.policy("");
     p.rescan.px = static_cast<std::uint32_t>(std::min<std::size_t>(o.rescan.px, 1u << 20));

@@ -3,11 +3,15 @@
 // gui::GuiSession. The view needs the scan the station touches: it is read
 // here from the station's own spec (a synthetic:NAME spec, or a file at the
 // same path), or from a local copy given instead, and must have the station's
-// size in pixels and metres.
+// size in pixels and metres. With the station's rescans (made with
+// MasterStationParams::poll_rescans off) the GUI's Rescan panel drives them
+// (master_gui_rescans.hpp).
 #pragma once
 
+#include <memory>
 #include <string>
 
+#include "master_gui_rescans.hpp"
 #include "telenano/gui/gui_session.hpp"
 #include "telenano/net/master_station.hpp"
 
@@ -18,7 +22,8 @@ class MasterGuiSession final : public gui::GuiSession {
   // `local_scan`: the file to show instead of the station's spec ("" : the
   // spec itself). `where` names the domain and namespace for the panels.
   // Throws FileError/FormatError naming the file, or Error when the scan read
-  // is not the station's (its size differs).
+  // is not the station's (its size differs), or when the station polls
+  // its rescans itself (the GUI's thread must).
   MasterGuiSession(net::MasterStation& station, const std::string& local_scan, std::string where);
 
   bool started() const noexcept { return started_; }
@@ -34,6 +39,9 @@ class MasterGuiSession final : public gui::GuiSession {
   // The station's objects as rt/<ns>/slave/objects brings them.
   objects::Scene objects() const override { return station_.remote().objects(); }
   std::uint64_t objects_version() const override { return station_.remote().objects_changes(); }
+  // The object that moved farthest in the last change of the feed.
+  long pushed_object() const override;
+  gui::GuiRescans* rescans() override { return rescans_.get(); }
   void start() override;
   std::string remote() const override;
   std::string link_status() const override;
@@ -45,6 +53,10 @@ class MasterGuiSession final : public gui::GuiSession {
   master::VirtualDevice* virtual_ = nullptr;
   std::string where_;
   bool started_ = false;
+  std::unique_ptr<MasterGuiRescans> rescans_;  // nullptr without the station's rescans
+  mutable objects::Scene seen_;                // the objects pushed_object() last compared
+  mutable std::uint64_t seen_version_ = 0;
+  mutable long pushed_ = -1;
 };
 
 }  // namespace telenano::app

@@ -71,6 +71,8 @@ GuiApp::~GuiApp() {
 
 runtime::TeleopStack* GuiApp::stack() noexcept { return own_ ? &own_->stack() : nullptr; }
 
+runtime::SessionRescans* GuiApp::session_rescans() noexcept { return own_ ? &own_->session_rescans() : nullptr; }
+
 // From now on the view follows `session`: its scan, its instrument, its
 // deformation events on a display deformer of its own (`display`, over its scan).
 void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDeformer> display) {
@@ -78,9 +80,17 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
   session_ = &session;
   renderer_.set_surface(session.scan());
   shown_ = session.scan();
-  const runtime::SessionRescans* r = session.rescans();
-  picture_version_ = r != nullptr ? r->rescanner().picture().version() : 0;
-  rescans_shown_ = r != nullptr ? r->rescanner().rescans().size() : 0;
+  // Another stack: its rescans are listed after the earlier ones' (its
+  // picture starts from its own scan and objects), its settings shown.
+  GuiRescans* r = session.rescans();
+  ++rescan_stack_;
+  rescans_taken_ = 0;
+  rescans_shown_ = rescan_list_.size();
+  picture_version_ = r != nullptr ? r->picture().version() : 0;
+  if (r != nullptr) {
+    rescan_settings_ = r->settings();
+    rescan_policy_ = r->policy();
+  }
   rect_armed_ = rect_dragging_ = false;
   kz_ = session.kz();
   tip_radius_ = session.tip_radius();

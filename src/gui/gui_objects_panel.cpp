@@ -95,8 +95,9 @@ void GuiApp::show_objects() {
   // view and the panel show the same moment (a second take could be newer).
   const std::vector<viewer::ObjectGlyph> live =
       session_ != nullptr ? viewer::object_glyphs(object_editor_.scene()) : std::vector<viewer::ObjectGlyph>{};
-  const bool picture = picture_shown();
-  scene_.objects = picture ? viewer::object_glyphs(rescans()->rescanner().picture().scene()) : live;
+  const GuiRescans* r = show_live_ ? nullptr : rescans();
+  const bool picture = r != nullptr;  // picture_shown()
+  scene_.objects = picture ? viewer::object_glyphs(r->picture().scene()) : live;
   // The selected object, and the one the tip pushes, in the highlight colour;
   // in the picture, its image: the glyph nearest it, within 20 radii (the
   // distance the picture pairs a found sphere with a known one over).

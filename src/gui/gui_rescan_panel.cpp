@@ -35,9 +35,9 @@ deformation::PixelRect pixels_in(const surface::HeightMap& map, double x0, doubl
 }  // namespace
 
 bool GuiApp::request_rescan(const imaging::ScanWindow& window, const std::string& reason) {
-  runtime::SessionRescans* r = rescans();
+  GuiRescans* r = rescans();
   if (r == nullptr) {
-    error_ = "this session cannot rescan: its slave runs elsewhere";
+    error_ = "this session cannot rescan";
     return false;
   }
   const surface::HeightMap& scan = session_->scan();
@@ -55,14 +55,14 @@ bool GuiApp::request_rescan(const imaging::ScanWindow& window, const std::string
 }
 
 bool GuiApp::rescan_around_tip() {
-  runtime::SessionRescans* r = rescans();
+  GuiRescans* r = rescans();
   if (r == nullptr) return request_rescan({}, "tip");
   const Vec3 p = session_->session().latest().sensed.p_ST;
-  return request_rescan(r->rescanner().window_around(p.x(), p.y()), "tip");
+  return request_rescan(r->window_around(p.x(), p.y()), "tip");
 }
 
 bool GuiApp::rescan_around_pushed() {
-  runtime::SessionRescans* r = rescans();
+  GuiRescans* r = rescans();
   if (r == nullptr) return request_rescan({}, "pushed object");
   // The live objects, in the order the feed numbers them: spheres, then rods.
   const long pushed = session_->pushed_object();
@@ -75,7 +75,7 @@ bool GuiApp::rescan_around_pushed() {
   const Vec3 c = n < now.spheres.size()
                      ? now.spheres[n].centre_S
                      : 0.5 * (now.rods[n - now.spheres.size()].end0_S + now.rods[n - now.spheres.size()].end1_S);
-  return request_rescan(r->rescanner().window_around(c.x(), c.y()), fmt::format("object {}", n + 1));
+  return request_rescan(r->window_around(c.x(), c.y()), fmt::format("object {}", n + 1));
 }
 
 void GuiApp::arm_rectangle() noexcept {
@@ -96,7 +96,7 @@ std::optional<Vec3> GuiApp::view_point_S(double x, double y) const {
 
 bool GuiApp::set_rescan_settings(const runtime::RescanSettings& settings) {
   try {
-    if (runtime::SessionRescans* r = rescans()) r->rescanner().set_settings(settings);
+    if (GuiRescans* r = rescans()) r->set_settings(settings);
     rescan_settings_ = settings;
     return true;
   } catch (const Error& e) {
@@ -107,7 +107,7 @@ bool GuiApp::set_rescan_settings(const runtime::RescanSettings& settings) {
 
 bool GuiApp::set_rescan_policy(const runtime::RescanPolicy& policy) {
   try {
-    if (runtime::SessionRescans* r = rescans()) r->set_policy(policy);
+    if (GuiRescans* r = rescans()) r->set_policy(policy);
     rescan_policy_ = policy;
     return true;
   } catch (const Error& e) {
@@ -156,8 +156,8 @@ bool GuiApp::handle_rectangle(const GuiInput& in) {
 // deformed scan itself when the session has no picture.
 void GuiApp::upload_shown(const deformation::PixelRect& rect) {
   const surface::HeightMap& dented = display_deformer_->deformed();
-  const runtime::SessionRescans* r = rescans();
-  const surface::HeightMap* pic = r != nullptr ? &r->rescanner().picture().substrate() : nullptr;
+  const GuiRescans* r = rescans();
+  const surface::HeightMap* pic = r != nullptr ? &r->picture().substrate() : nullptr;
   if (pic == nullptr || pic->xres != dented.xres || pic->yres != dented.yres || shown_.xres != dented.xres ||
       shown_.yres != dented.yres) {
     renderer_.update_patch(dented, rect);
@@ -172,12 +172,12 @@ void GuiApp::upload_shown(const deformation::PixelRect& rect) {
 
 void GuiApp::show_age_grid() {
   viewer::AgeGrid& g = scene_.age;
-  const runtime::SessionRescans* r = rescans();
+  const GuiRescans* r = rescans();
   if (r == nullptr || !show_age_) {
     g.cells_x = g.cells_y = 0;
     return;
   }
-  const imaging::Picture& p = r->rescanner().picture();
+  const imaging::Picture& p = r->picture();
   const double t = session_->session().latest().t;
   g.cells_x = p.cells_x();
   g.cells_y = p.cells_y();
@@ -196,23 +196,25 @@ void GuiApp::show_age_grid() {
 // the view, its objects, its age, the outlines.
 void GuiApp::follow_rescans() {
   scene_.rects.clear();
-  runtime::SessionRescans* r = rescans();
+  GuiRescans* r = rescans();
   if (r == nullptr) {
     scene_.age = {};
     return;
   }
   try {
-    (void)r->poll();
+    r->poll();
   } catch (const Error& e) {
     error_ = e.what();
   }
-  const imaging::Picture& pic = r->rescanner().picture();
-  const std::vector<runtime::Rescan>& list = r->rescanner().rescans();
+  take_rescans(*r);
+  const imaging::Picture& pic = r->picture();
+  const std::vector<GuiRescanRecord>& list = rescan_list_;
   if (pic.version() != picture_version_) {
     picture_version_ = pic.version();
     // The windows imaged since the last look, as one rectangle.
     double x0 = pic.substrate().xreal, y0 = pic.substrate().yreal, x1 = 0.0, y1 = 0.0;
     for (std::size_t i = std::min(rescans_shown_, list.size()); i < list.size(); ++i) {
+      if (!list[i].done()) continue;
       const imaging::ScanWindow& w = list[i].window;
       x0 = std::min(x0, w.x0);
       y0 = std::min(y0, w.y0);
@@ -232,15 +234,9 @@ void GuiApp::follow_rescans() {
   if (rect_dragging_)
     scene_.rects.push_back({rect_from_.x(), rect_from_.y(), rect_to_.x(), rect_to_.y(), {90, 200, 255}});
   // The rescan the operator is held for, while it runs.
-  if (r->busy() && !list.empty()) {
-    const runtime::Rescan& last = list.back();
-    if (session_->session().latest().t < last.t_start + last.seconds)
-      scene_.rects.push_back({last.window.x0,
-                              last.window.y0,
-                              last.window.x0 + last.window.width,
-                              last.window.y0 + last.window.height,
-                              {255, 170, 60}});
-  }
+  if (const GuiRescanActivity a = r->activity(); a.scanning)
+    scene_.rects.push_back(
+        {a.window.x0, a.window.y0, a.window.x0 + a.window.width, a.window.y0 + a.window.height, {255, 170, 60}});
 }
 
 void GuiApp::panel_rescan() {
@@ -260,6 +256,7 @@ void GuiApp::panel_rescan() {
   s.px = static_cast<std::size_t>(std::max(px, 0));
   changed |= input_scaled("window [nm]", s.size, 1e9, "%.1f");
   changed |= input_scaled("line rate [Hz]", s.line_rate, 1.0, "%.2f");
+  changed |= input_scaled("fade after the hold [s]", s.fade, 1.0, "%.2f");
   if (changed) set_rescan_settings(s);
   ImGui::TextDisabled("about %.1f s a rescan, %.2f nm a pixel", static_cast<double>(s.px) / s.line_rate,
                       1e9 * s.size / static_cast<double>(std::max<std::size_t>(s.px, 1)));
@@ -271,7 +268,7 @@ void GuiApp::panel_rescan() {
   ImGui::SetNextItemWidth(90.0f);
   ImGui::InputDouble("darken over [s]", &darken_after_, 0.0, 0.0, "%.0f");
   darken_after_ = std::max(darken_after_, 0.0);
-  rescan_status();
+  if (const GuiRescans* r = rescans()) rescan_status(*r);
 }
 
 void GuiApp::panel_rescan_policy() {
@@ -292,34 +289,10 @@ void GuiApp::panel_rescan_policy() {
   if (changed) set_rescan_policy(p);
   // The drift the reference rescans measured (from the first of them on,
   // compensated or not), in nm/min as an instrument's drift is quoted.
-  if (const runtime::SessionRescans* r = rescans(); r != nullptr && r->drift().size() > 0) {
+  if (const GuiRescans* r = rescans(); r != nullptr && r->drift().size() > 0) {
     const Vec3 v = 60e9 * r->drift().velocity();
     ImGui::TextDisabled("drift %.2f %.2f %.2f nm/min (x y z), %zu measurements", v.x(), v.y(), v.z(),
                         r->drift().size());
-  }
-}
-
-// What the rescans are doing, and the list of those done.
-void GuiApp::rescan_status() {
-  const runtime::SessionRescans& r = *rescans();
-  const std::vector<runtime::Rescan>& list = r.rescanner().rescans();
-  const double t = session_->session().latest().t;
-  if (!r.busy()) {
-    ImGui::TextDisabled("not rescanning");
-  } else if (!list.empty() && t < list.back().t_start + list.back().seconds) {
-    ImGui::TextColored(kRed, "rescanning (%s): %.1f s of the hold left", list.back().reason.c_str(),
-                       list.back().t_start + list.back().seconds - t);
-  } else {
-    ImGui::TextColored(kRed, "holding the operator for a rescan");
-  }
-  if (list.empty()) return;
-  if (ImGui::BeginListBox("##rescans", ImVec2(-1.0f, 4.0f * ImGui::GetTextLineHeightWithSpacing()))) {
-    for (auto it = list.rbegin(); it != list.rend(); ++it) {
-      const std::string line = fmt::format("{} {} at {:.1f} s, {:.1f} s: {} found, {} moved", it->index, it->reason,
-                                           it->t_start, it->seconds, it->update.detected, it->update.moved);
-      ImGui::TextUnformatted(line.c_str());
-    }
-    ImGui::EndListBox();
   }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "session_gui_rescans.hpp"
 #include "telenano/gui/gui_session.hpp"
 #include "telenano/runtime/session_rescans.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
@@ -22,7 +23,8 @@ class StackSession final : public GuiSession {
                runtime::RescanPolicy policy)
       : stack_(std::move(stack)),
         rescans_(stack_->session(), stack_->scan(), stack_->object_world(), stack_->config().afm, settings,
-                 in_memory(std::move(policy))) {}
+                 in_memory(std::move(policy))),
+        gui_rescans_(stack_->session(), rescans_) {}
   explicit StackSession(std::unique_ptr<runtime::TeleopStack> stack) : StackSession(std::move(stack), {}, {}) {}
 
   runtime::TeleopStack& stack() noexcept { return *stack_; }
@@ -46,7 +48,8 @@ class StackSession final : public GuiSession {
     (void)rescans_.follow();
     return rescans_.replica().last_changed();
   }
-  runtime::SessionRescans* rescans() override { return &rescans_; }
+  GuiRescans* rescans() override { return &gui_rescans_; }
+  runtime::SessionRescans& session_rescans() noexcept { return rescans_; }
   Vec3 start_point() const override { return stack_->start(); }
   double kz() const override { return stack_->afm().cantilever().kz(); }
   double tip_radius() const override { return stack_->config().afm.interaction.contact.radius; }
@@ -60,6 +63,7 @@ class StackSession final : public GuiSession {
 
   std::unique_ptr<runtime::TeleopStack> stack_;
   mutable runtime::SessionRescans rescans_;  // follows the session's object feed on the GUI thread
+  SessionGuiRescans gui_rescans_;
 };
 
 }  // namespace telenano::gui

@@ -147,7 +147,44 @@ void MasterRescans::finish(const runtime::SessionSnapshot& s, MasterRescan r) {
   state_ = State::kReleasing;
 }
 
+void MasterRescans::set_params(const MasterRescanParams& params) {
+  validate(params);
+  const bool moved = params.reference.head<2>() != params_.reference.head<2>();
+  const bool stopped = params_.compensate_drift && !params.compensate_drift;
+  const imaging::DriftEstimatorParameters estimator = params_.estimator;
+  const imaging::PictureParameters picture = params_.picture;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    params_ = params;
+    params_.estimator = estimator;
+    params_.picture = picture;
+    // Another feature: its images do not register against the old one's.
+    if (moved) drift_.reset();
+  }
+  reschedule_ = true;
+  if (stopped) zero_feed_forward_ = true;
+}
+
+void MasterRescans::set_in_flight(std::optional<MasterRescanInFlight> f) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  in_flight_ = std::move(f);
+}
+
 void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapshot& s) {
+  if (reschedule_) {
+    next_reference_ = s.t + params_.every;
+    reschedule_ = false;
+  }
+  if (zero_feed_forward_) {
+    // The stage back to the operator's positions (the session holds the
+    // last feed-forward until told otherwise).
+    runtime::SessionCommand ff;
+    ff.code = runtime::SessionCommandCode::kDriftFeedForward;
+    ff.value = s.t;
+    feed_forward_ = ff;
+    feed_forward_posted_ = false;
+    zero_feed_forward_ = false;
+  }
   follow_objects(s.t);
   if (moved_ && !params_.after_push) {
     // Without rescans after pushes the picture still learns where it went stale.
@@ -188,6 +225,7 @@ void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapsh
       hold_tick_ = s.tick;
       requested_t_ = s.t;
       state_ = State::kPausing;
+      set_in_flight(MasterRescanInFlight{current_.reason, current_.window, false, 0.0});
       return;
     }
     case State::kPausing: {
@@ -210,8 +248,10 @@ void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapsh
       m.line_rate = params_.line_rate;
       m.reason = current_.reason;
       const double length = rescan_seconds(m.px, m.width, m.height, m.line_rate);
-      deadline_ = s.t + (std::isfinite(length) ? length : 0.0) + params_.timeout;
+      const double scan_end = s.t + (std::isfinite(length) ? length : 0.0);
+      deadline_ = scan_end + params_.timeout;
       state_ = State::kWaiting;
+      set_in_flight(MasterRescanInFlight{current_.reason, current_.window, true, scan_end});
       if (!requests_.write(m)) deadline_ = s.t;  // DDS refused it: released at once, as a timeout
       return;
     }
@@ -252,6 +292,7 @@ void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapsh
           // The station answers as its scan ends: its middle was half its
           // length before, on the master's clock.
           if (r.reason == "reference") measure_drift(image, s.t - 0.5 * m.seconds, current_shift_, s.t);
+          r.height = std::make_shared<const surface::HeightMap>(std::move(image));
         }
         finish(s, std::move(r));
         break;
@@ -272,7 +313,9 @@ void MasterRescans::poll(runtime::Session& session, const runtime::SessionSnapsh
       runtime::SessionCommand go;
       go.code = runtime::SessionCommandCode::kResume;
       go.value = params_.fade;
-      if (session.post(go)) state_ = State::kIdle;
+      if (!session.post(go)) return;
+      state_ = State::kIdle;
+      set_in_flight(std::nullopt);
       return;
     }
   }
@@ -304,9 +347,30 @@ std::vector<MasterRescan> MasterRescans::rescans() const {
   return done_;
 }
 
+std::size_t MasterRescans::count() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return done_.size();
+}
+
+std::vector<MasterRescan> MasterRescans::rescans_from(std::size_t first) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return {done_.begin() + static_cast<std::ptrdiff_t>(std::min(first, done_.size())), done_.end()};
+}
+
 imaging::Picture MasterRescans::picture() const {
   std::lock_guard<std::mutex> lock(mutex_);
   return picture_;
+}
+
+std::optional<imaging::Picture> MasterRescans::picture_unless(std::size_t version) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (picture_.version() == version) return std::nullopt;
+  return picture_;
+}
+
+std::optional<MasterRescanInFlight> MasterRescans::in_flight() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return in_flight_;
 }
 
 bool MasterRescans::busy() const {

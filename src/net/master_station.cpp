@@ -98,7 +98,7 @@ MasterStation::~MasterStation() {
 void MasterStation::start() {
   session_->start();
   started_ = true;
-  if ((params_.publish_state || rescans_) && !publisher_.joinable()) {
+  if ((params_.publish_state || polls_rescans()) && !publisher_.joinable()) {
     stop_publisher_.store(false, std::memory_order_relaxed);
     publisher_ = std::thread([this] { run_publisher(); });
   }
@@ -140,7 +140,7 @@ void MasterStation::run_publisher() noexcept {
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(period);
     std::this_thread::sleep_until(next);
     const runtime::SessionSnapshot& s = session_->latest();
-    if (rescans_) {
+    if (polls_rescans()) {
       try {
         rescans_->poll(*session_, s);
       } catch (const std::exception& e) {

@@ -221,17 +221,27 @@ std::vector<std::string> in_window(const std::vector<std::string>& args) {
   return all;
 }
 
-TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
-  if (!std::filesystem::exists(kXvfbRun)) {
-    if (telenano::test::running_in_ci()) FAIL() << kXvfbRun << " not found (Debian packages xvfb, xauth)";
-    GTEST_SKIP() << kXvfbRun << " not found (Debian packages xvfb, xauth)";
-  }
-  const auto net = net_args("gui");
-  auto slave = std::async(std::launch::async, [&] {
+#define TELENANO_REQUIRE_XVFB()                                                                              \
+  do {                                                                                                       \
+    if (!std::filesystem::exists(kXvfbRun)) {                                                                \
+      if (telenano::test::running_in_ci()) FAIL() << kXvfbRun << " not found (Debian packages xvfb, xauth)"; \
+      GTEST_SKIP() << kXvfbRun << " not found (Debian packages xvfb, xauth)";                                \
+    }                                                                                                        \
+  } while (false)
+
+// The station of the GUI's tests: the touch surface, 60 s at most, its JSON at the end.
+std::future<CliResult> gui_test_slave(const std::vector<std::string>& net) {
+  return std::async(std::launch::async, [net] {
     return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds",
                                                           "60", "--json", "--log-interval", "0"} +
                                      net);
   });
+}
+
+TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
+  TELENANO_REQUIRE_XVFB();
+  const auto net = net_args("gui");
+  auto slave = gui_test_slave(net);
   const auto shot = temp_path("master-gui.png");
   const auto rec = temp_path("master-gui.tnrec");
   const CliResult m = run_cli(
@@ -263,6 +273,36 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
   std::filesystem::remove(shot);
   // With the window open it still logs the link every second (--log-interval 1).
   EXPECT_NE(m.err.find("master: link up"), std::string::npos) << m.err;
+}
+
+// `master --gui` with the rescan flags: the GUI polls the master's rescans
+// (its thread is the session's control thread) and the station images the
+// reference feature every 1.5 s of the master's loop time.
+TEST(NetCli, TheMasterInTheGuiRescansTheReferenceOverDds) {
+  TELENANO_REQUIRE_XVFB();
+  const auto net = net_args("guirescan");
+  auto slave = gui_test_slave(net);
+  // 16 px at 32 lines/s: half a second a rescan, the window on the 10 um scan's middle.
+  const CliResult m =
+      run_cli("/usr/bin/env",
+              in_window(std::vector<std::string>{"master", "--no-realtime", "--gui", "--device", "virtual", "--seconds",
+                                                 "5", "--json", "--stop-slave", "--rescan-every", "1.5", "--rescan-at",
+                                                 "5e-6,5e-6", "--rescan-px", "16", "--rescan-line-rate", "32"} +
+                        net));
+  const CliResult s = slave.get();
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto mj = nlohmann::json::parse(m.out);
+  EXPECT_EQ(mj["gui"]["error"], "");
+  ASSERT_TRUE(mj["rescans"].is_array()) << m.out;
+  ASSERT_GE(mj["rescans"].size(), 1u) << m.out;
+  const auto& first = mj["rescans"][0];
+  EXPECT_EQ(first["reason"], "reference");
+  EXPECT_EQ(first["status"], "done");
+  EXPECT_EQ(first["px"][0].get<int>(), 16);
+  EXPECT_NEAR(first["window_m"][0].get<double>(), 5e-6 - 150e-9, 1e-12);
+  EXPECT_NEAR(first["seconds"].get<double>(), 17.0 / 32.0, 1e-9);
+  EXPECT_GT(first["held_s"].get<double>(), 0.0) << "the operator was held for it";
 }
 
 TEST(NetCli, AViewSurfaceThatIsNotTheStationsIsRefusedNamingBoth) {

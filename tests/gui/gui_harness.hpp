@@ -3,6 +3,7 @@
 // against a hang (not a timing check). Shared by the GUI's tests.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -73,6 +74,27 @@ inline void press(GuiHarness& h, GuiApp& app, const char* label) {
     ImGui::ActivateItem(column->GetID(label));
   });
   h.frame(app);
+}
+
+// How the renderer's heights compare with a picture's substrate over
+// `scan` [m]: the largest difference between its texels and the substrate,
+// and the largest the substrate differs from the scan by (what rescans changed).
+struct PictureHeld {
+  double worst = 0.0;
+  double differs = 0.0;
+};
+inline PictureHeld picture_held(const GuiApp& app, const imaging::Picture& pic, const surface::HeightMap& scan) {
+  const viewer::HeightPyramid& gpu = app.renderer().pyramid();
+  PictureHeld out;
+  for (std::size_t row = 0; row < scan.yres; ++row) {
+    for (std::size_t col = 0; col < scan.xres; ++col) {
+      const double held = gpu.data(0)[(scan.yres - 1 - row) * scan.xres + col];
+      const auto want = static_cast<float>(pic.substrate().at(row, col) - app.renderer().frame().z_ref);
+      out.worst = std::max(out.worst, std::abs(held - static_cast<double>(want)));
+      out.differs = std::max(out.differs, std::abs(pic.substrate().at(row, col) - scan.at(row, col)));
+    }
+  }
+  return out;
 }
 
 // Calls `step` until `done` holds or `guard` passes. The guard only stops a

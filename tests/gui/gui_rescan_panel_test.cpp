@@ -61,7 +61,7 @@ TEST(GuiRescanPanel, AfterAPushTheRescanButtonBringsThePictureUpToDate) {
   h.frame(app);
   ASSERT_EQ(app.scene().objects.size(), 1u);
   const double x0 = app.scene().objects[0].a_S.x();
-  const runtime::SessionRescans& rescans = *app.rescans();
+  const runtime::SessionRescans& rescans = *app.session_rescans();
   EXPECT_EQ(stale_cells(app.scene().age), 0u) << "all imaged at the start";
 
   // The push: the slave's sphere moves, the picture's does not; where it
@@ -106,18 +106,9 @@ TEST(GuiRescanPanel, AfterAPushTheRescanButtonBringsThePictureUpToDate) {
   EXPECT_LT(stale_cells(app.scene().age), stale_before);
   // The renderer holds the picture's substrate in the window (no dents here).
   ASSERT_EQ(app.dents_shown(), 0u);
-  const viewer::HeightPyramid& gpu = app.renderer().pyramid();
-  double differs = 0.0, worst = 0.0;  // the new image against the old scan; the renderer against the picture [m]
-  for (std::size_t row = 0; row < scan.yres; ++row) {
-    for (std::size_t col = 0; col < scan.xres; ++col) {
-      const double held = gpu.data(0)[(scan.yres - 1 - row) * scan.xres + col];
-      const auto want = static_cast<float>(pic.substrate().at(row, col) - app.renderer().frame().z_ref);
-      worst = std::max(worst, std::abs(held - static_cast<double>(want)));
-      differs = std::max(differs, std::abs(pic.substrate().at(row, col) - scan.at(row, col)));
-    }
-  }
-  EXPECT_GT(differs, 1e-11) << "the rescan changed the substrate somewhere";
-  EXPECT_LT(worst, 1e-15);
+  const test::PictureHeld held = test::picture_held(app, pic, scan);
+  EXPECT_GT(held.differs, 1e-11) << "the rescan changed the substrate somewhere";
+  EXPECT_LT(held.worst, 1e-15);
   // With the live objects: the slave's sphere and its path.
   app.set_show_live_objects(true);
   EXPECT_NEAR(app.scene().objects[0].a_S.x(), app.object_editor().scene().spheres[0].centre_S.x(), 1e-15);
@@ -162,7 +153,7 @@ TEST(GuiRescanPanel, ARectangleDraggedInTheTwoDViewIsTheWindowTheStageScans) {
   EXPECT_FALSE(app.rectangle_armed());
   EXPECT_TRUE(app.error().empty()) << app.error();
   EXPECT_EQ(app.cursor_D(), Vec3(Vec3::Zero())) << "the drag did not move the device";
-  const runtime::SessionRescans& rescans = *app.rescans();
+  const runtime::SessionRescans& rescans = *app.session_rescans();
   ASSERT_TRUE(
       eventually([&] { return rescans.rescanner().rescans().size() == 1 && !rescans.busy(); }, [&] { h.frame(app); }));
   const runtime::Rescan& r = rescans.rescanner().rescans()[0];
@@ -213,7 +204,7 @@ TEST(GuiRescanPanel, CompensateDriftFeedsTheMeasuredDriftForward) {
   press(h, app, "Rescan");
   press(h, app, "Compensate drift");
   ASSERT_TRUE(app.rescan_policy().compensate_drift) << "the checkbox is on with the reference rescans";
-  const runtime::SessionRescans& rescans = *app.rescans();
+  const runtime::SessionRescans& rescans = *app.session_rescans();
   // Frames until two measurements after the first feed-forward (the third).
   const auto t_now = [&] { return app.stack()->session().latest().t; };
   ASSERT_TRUE(eventually([&] { return rescans.drift().size() >= 5; }, [&] { h.frame(app); }));

@@ -24,13 +24,13 @@
 
 #include "telenano/core/math.hpp"
 #include "telenano/gui/gui_experiment.hpp"
+#include "telenano/gui/gui_rescans.hpp"
 #include "telenano/gui/gui_session.hpp"
 #include "telenano/gui/gui_settings.hpp"
 #include "telenano/gui/object_editor.hpp"
 #include "telenano/gui/scrolling_series.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 #include "telenano/runtime/recorder.hpp"
-#include "telenano/runtime/session_rescans.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
 #include "telenano/viewer/image_texture.hpp"
 #include "telenano/viewer/renderer.hpp"
@@ -111,9 +111,20 @@ class GuiApp {
   // Saves the panel's scene to `path`; failures go to error().
   bool save_objects(const std::string& path);
 
-  // Rescans (the Rescan panel, docs/gui.md): the session's, nullptr when it
-  // cannot rescan (a slave elsewhere).
-  runtime::SessionRescans* rescans() noexcept { return session_ != nullptr ? session_->rescans() : nullptr; }
+  // Rescans (the Rescan panel, docs/gui.md): the session's, in process or
+  // over DDS; nullptr when it cannot rescan.
+  GuiRescans* rescans() noexcept { return session_ != nullptr ? session_->rescans() : nullptr; }
+  // The GUI's own stack's rescans (nullptr for an external session).
+  runtime::SessionRescans* session_rescans() noexcept;
+  // The rescans finished so far, oldest first, over every stack the GUI has
+  // shown: a rebuild keeps them (their `stack` less than rescan_stack()) and
+  // starts the picture anew from the new stack's scan and objects.
+  const std::vector<GuiRescanRecord>& rescan_list() const noexcept { return rescan_list_; }
+  std::size_t rescan_stack() const noexcept { return rescan_stack_; }
+  // The height image of the newest rescan finished on the running stack,
+  // in S [m] (nullptr when none), and its window in S [m].
+  const surface::HeightMap* newest_rescan_image() const noexcept;
+  std::optional<imaging::ScanWindow> newest_rescan_window() const noexcept;
   // Queues a rescan of `window` (frame S [m]) for `reason`, as the panel's
   // buttons do; false with error() when the session cannot rescan.
   bool request_rescan(const imaging::ScanWindow& window, const std::string& reason);
@@ -217,8 +228,9 @@ class GuiApp {
   void panel_experiments();
   void panel_rescan();
   void panel_rescan_policy();
-  void rescan_status();
+  void rescan_status(const GuiRescans& r);
   void follow_rescans();
+  void take_rescans(GuiRescans& r);
   bool handle_rectangle(const GuiInput& input);
   void upload_shown(const deformation::PixelRect& rect);
   void show_age_grid();
@@ -276,8 +288,11 @@ class GuiApp {
   Vec3 rect_from_ = Vec3::Zero();  // the drag's corners in S [m]
   Vec3 rect_to_ = Vec3::Zero();
   std::size_t picture_version_ = 0;  // picture().version() last shown
-  std::size_t rescans_shown_ = 0;    // rescans whose windows were uploaded
-  surface::HeightMap shown_;         // what the renderer holds: the picture's substrate with the dents
+  std::vector<GuiRescanRecord> rescan_list_;
+  std::size_t rescan_stack_ = 0;   // the running stack's number in rescan_list_
+  std::size_t rescans_taken_ = 0;  // the running stack's rescans in rescan_list_
+  std::size_t rescans_shown_ = 0;  // rescan_list_'s first rescans, whose windows were uploaded
+  surface::HeightMap shown_;       // what the renderer holds: the picture's substrate with the dents
 
   // The Experiments panel.
   GuiExperimentRunner runner_;

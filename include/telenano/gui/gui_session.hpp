@@ -24,11 +24,9 @@
 #include "telenano/runtime/session.hpp"
 #include "telenano/surface/height_map.hpp"
 
-namespace telenano::runtime {
-class SessionRescans;
-}
-
 namespace telenano::gui {
+
+class GuiRescans;
 
 class GuiSession {
  public:
@@ -47,11 +45,12 @@ class GuiSession {
   virtual std::uint64_t objects_version() const { return 0; }
   // The object the tip pushed last (its number in objects()), or -1 when none has moved.
   virtual long pushed_object() const { return -1; }
-  // The session's rescans and the operator's picture (docs/imaging.md,
-  // "Local rescans"), polled once a frame on the GUI thread; nullptr when
-  // the session cannot rescan (a slave elsewhere). When present, objects()
-  // are taken from its replica of the object feed (a feed is read once).
-  virtual runtime::SessionRescans* rescans() { return nullptr; }
+  // The session's rescans and the operator's picture (gui_rescans.hpp;
+  // docs/imaging.md, "Local rescans"), polled once a frame on the GUI
+  // thread; nullptr when the session cannot rescan. The GUI's own session
+  // rescans in process (its objects() then come from the rescans' replica
+  // of the object feed: a feed is read once), `master --gui` over DDS.
+  virtual GuiRescans* rescans() { return nullptr; }
   // The surface point the tip started over, in S [m].
   virtual Vec3 start_point() const = 0;
   virtual double kz() const = 0;          // cantilever normal stiffness [N/m]

@@ -35,6 +35,7 @@
 #include <atomic>
 #include <cstdint>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -90,6 +91,17 @@ struct MasterRescan {
   double seconds = 0.0;        // the scan's length [s]
   std::uint32_t xres = 0, yres = 0;
   imaging::RescanUpdate update;  // what it changed in the master's picture
+  // The height image the picture took, in S [m] (nullptr when not done);
+  // shared, so that copies of the list do not copy the images.
+  std::shared_ptr<const surface::HeightMap> height;
+};
+
+// The rescan the operator is held for.
+struct MasterRescanInFlight {
+  std::string reason;
+  imaging::ScanWindow window;  // asked, in S [m]
+  bool scanning = false;       // asked of the station (else the hold is not in effect yet)
+  double ends_at = 0.0;        // the master's loop time the station's scan should end at [s]
 };
 
 class MasterRescans {
@@ -107,10 +119,24 @@ class MasterRescans {
   // The session's control thread: one step with its newest snapshot.
   void poll(runtime::Session& session, const runtime::SessionSnapshot& s);
 
+  const MasterRescanParams& params() const noexcept { return params_; }
+  // The polling thread: the params from its next poll() on (an operator's
+  // px, size, line rate, fade and policy); the next reference rescan comes
+  // `every` after then, another reference point starts the drift's
+  // measurements over and compensation turned off sends the session a zero
+  // feed-forward. The estimator's parameters stay those it was made with.
+  // Throws as validate() does, and then keeps the old params.
+  void set_params(const MasterRescanParams& params);
+
   // Any thread: copies.
   std::vector<MasterRescan> rescans() const;
+  std::size_t count() const;                                        // rescans().size(), without the copy
+  std::vector<MasterRescan> rescans_from(std::size_t first) const;  // rescans() from `first` (0-based) on
   imaging::Picture picture() const;
+  // The picture when its version() is not `version` (a copy only then).
+  std::optional<imaging::Picture> picture_unless(std::size_t version) const;
   bool busy() const;
+  std::optional<MasterRescanInFlight> in_flight() const;
   std::uint64_t foreign_results() const;  // results for another master or request, ignored
   // The drift the reference rescans measured (a copy), and those that could not be registered.
   imaging::DriftEstimator drift() const;
@@ -126,6 +152,7 @@ class MasterRescans {
   void follow_objects(double t);
   void finish(const runtime::SessionSnapshot& s, MasterRescan r);
   void measure_drift(const surface::HeightMap& height, double mid, const Vec3& shift, double now);
+  void set_in_flight(std::optional<MasterRescanInFlight> f);
 
   RemoteSlave& remote_;
   MasterRescanParams params_;
@@ -139,6 +166,7 @@ class MasterRescans {
   imaging::Picture picture_;
   std::uint64_t next_id_ = 0;
   std::uint64_t foreign_ = 0;
+  std::optional<MasterRescanInFlight> in_flight_;
 
   // Control thread.
   std::atomic<State> state_{State::kIdle};  // busy() reads it from any thread
@@ -150,6 +178,8 @@ class MasterRescans {
   std::uint64_t hold_tick_ = 0;
   double requested_t_ = 0.0, deadline_ = 0.0;
   double next_reference_ = 0.0;
+  bool reschedule_ = false;         // set_params(): the next reference from the next poll's time
+  bool zero_feed_forward_ = false;  // set_params() turned compensation off
   std::uint64_t objects_seen_ = 0;  // the remote's object change count last followed
   objects::Scene counted_;          // the objects where their motion was last counted
   bool moved_ = false;

@@ -17,7 +17,8 @@
 //
 // A publisher thread sends the session's newest snapshot to viewers at
 // `state_rate_hz` (it is then the session's viewer-thread reader; turn it
-// off when a GUI reads latest()), and drives the rescans when there are.
+// off when a GUI reads latest()), and drives the rescans when there are
+// (unless a GUI does: MasterStationParams::poll_rescans).
 //
 // Setup only (the haptic tick is the Session's). Not copyable.
 #pragma once
@@ -51,8 +52,11 @@ struct MasterStationParams {
   // Rescans over DDS (master_rescans.hpp): the picture is built from the
   // station's scan (read from its spec, or `local_scan`) and its objects at
   // the start, and the publisher thread drives them (it is then the
-  // session's control thread: no GUI may post to the session or read it).
+  // session's control thread: no GUI may post to the session or read it),
+  // unless `poll_rescans` is off: then whoever is the session's control
+  // thread polls rescans() (`master --gui`: the GUI's thread, once a frame).
   bool rescans = false;
+  bool poll_rescans = true;
   MasterRescanParams rescan;
   std::string local_scan;
 };
@@ -90,6 +94,7 @@ class MasterStation {
 
  private:
   void run_publisher() noexcept;
+  bool polls_rescans() const noexcept { return rescans_ != nullptr && params_.poll_rescans; }
   void end() noexcept;
 
   MasterStationParams params_;
