@@ -138,6 +138,18 @@ TEST(MasterGuiRescan, ARescanAskedInThePanelComesBackFromTheStationWithThePushed
   slow.px = 1024;
   EXPECT_FALSE(app.set_rescan_settings(slow));
   EXPECT_NE(app.error().find("rescan.px"), std::string::npos) << app.error();
+  // And those MasterRescans refuses: the old ones stay.
+  slow.px = 64;
+  slow.line_rate = 0.0;
+  EXPECT_FALSE(app.set_rescan_settings(slow));
+  EXPECT_NE(app.error().find("rescan.line_rate"), std::string::npos) << app.error();
+  EXPECT_EQ(master.rescans()->params().line_rate, 0.5);
+  EXPECT_EQ(master.rescans()->params().px, 512u);
+  runtime::RescanPolicy drifting = app.rescan_policy();
+  drifting.compensate_drift = true;  // without reference rescans
+  EXPECT_FALSE(app.set_rescan_policy(drifting));
+  EXPECT_NE(app.error().find("--compensate-drift"), std::string::npos) << app.error();
+  EXPECT_FALSE(master.rescans()->params().compensate_drift);
   master.stop();
   station.stop();
 }
