@@ -71,6 +71,8 @@ GuiApp::~GuiApp() {
 
 runtime::TeleopStack* GuiApp::stack() noexcept { return own_ ? &own_->stack() : nullptr; }
 
+runtime::SessionRescans* GuiApp::session_rescans() noexcept { return own_ ? &own_->session_rescans() : nullptr; }
+
 // From now on the view follows `session`: its scan, its instrument, its
 // deformation events on a display deformer of its own (`display`, over its scan).
 void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDeformer> display) {
@@ -79,12 +81,21 @@ void GuiApp::show(GuiSession& session, std::unique_ptr<deformation::SurfaceDefor
   show_eroded_ = false;  // the new session's surface replaces the Tip panel's reconstruction
   renderer_.set_surface(session.scan());
   shown_ = session.scan();
-  runtime::SessionRescans* r = session.rescans();
+  // Another stack: its rescans are listed after the earlier ones' (its
+  // picture starts from its own scan and objects), its settings shown.
+  GuiRescans* r = session.rescans();
   // A plastic session's dents stay: its rescans image them as the display has them.
-  if (r != nullptr && display_deformer_->params().recovery == deformation::Recovery::kPlastic)
-    r->set_substrate(&display_deformer_->deformed());
-  picture_version_ = r != nullptr ? r->rescanner().picture().version() : 0;
-  rescans_shown_ = r != nullptr ? r->rescanner().rescans().size() : 0;
+  if (runtime::SessionRescans* own = session_rescans();
+      own != nullptr && display_deformer_->params().recovery == deformation::Recovery::kPlastic)
+    own->set_substrate(&display_deformer_->deformed());
+  ++rescan_stack_;
+  rescans_taken_ = 0;
+  rescans_shown_ = rescan_list_.size();
+  picture_version_ = r != nullptr ? r->picture().version() : 0;
+  if (r != nullptr) {
+    rescan_settings_ = r->settings();
+    rescan_policy_ = r->policy();
+  }
   rect_armed_ = rect_dragging_ = false;
   kz_ = session.kz();
   tip_radius_ = session.tip_radius();

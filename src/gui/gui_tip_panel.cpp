@@ -62,15 +62,6 @@ bool job_button(const GuiTipWorker& worker, const char* label, GuiTipWorker::Job
 
 }  // namespace
 
-// The one place the panel reaches into the rescans: the newest finished
-// rescan's height image, nullptr when none.
-const surface::HeightMap* GuiApp::tip_source_rescan() {
-  const runtime::SessionRescans* r = rescans();
-  if (r == nullptr || r->rescanner().rescans().empty()) return nullptr;
-  const surface::HeightMap& h = r->rescanner().rescans().back().height;
-  return h.data.empty() ? nullptr : &h;
-}
-
 // A copy of the image the fields choose, and its name in messages; nullopt
 // with error() when there is none.
 std::optional<surface::HeightMap> GuiApp::tip_source(std::string& what) {
@@ -85,11 +76,11 @@ std::optional<surface::HeightMap> GuiApp::tip_source(std::string& what) {
         what = "the session's scan";
         return session_->scan();
       case TipSource::kRescan:
-        if (const surface::HeightMap* h = tip_source_rescan()) {
+        if (const surface::HeightMap* h = newest_rescan_image()) {
           what = "the newest rescan";
           return *h;
         }
-        error_ = rescans() == nullptr ? "Tip: this session cannot rescan (its slave runs elsewhere): choose a file"
+        error_ = rescans() == nullptr ? "Tip: this session cannot rescan: choose a file"
                                       : "Tip: no rescan has finished yet (the Rescan panel makes them)";
         return std::nullopt;
       case TipSource::kFile:

@@ -226,7 +226,7 @@ TEST(GuiTipPanel, TheNewestRescanIsAnImageToErode) {
   ASSERT_TRUE(app.set_rescan_settings(quick)) << app.error();
   h.frame(app);
   ASSERT_TRUE(app.rescan_around_tip()) << app.error();
-  const runtime::SessionRescans& rescans = *app.rescans();
+  const runtime::SessionRescans& rescans = *app.session_rescans();
   ASSERT_TRUE(
       eventually([&] { return rescans.rescanner().rescans().size() == 1 && !rescans.busy(); }, [&] { h.frame(app); }));
   const surface::HeightMap rescan = rescans.rescanner().rescans().back().height;
