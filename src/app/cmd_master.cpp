@@ -94,6 +94,9 @@ nlohmann::json rescans_json(const std::vector<net::MasterRescan>& rescans) {
                     {"moved", r.update.moved},
                     {"appeared", r.update.appeared},
                     {"untracked_px", r.update.untracked},
+                    {"rods_found", r.update.rods_found},
+                    {"rods_moved", r.update.rods_moved},
+                    {"rods_vanished", r.update.rods_vanished},
                     {"vanished", r.update.vanished},
                     {"largest_move_m", r.update.largest_move}});
   return list;

@@ -74,6 +74,9 @@ inline void add_rescans_json(nlohmann::json& doc, const runtime::SessionRescans&
                     {"moved", s.update.moved},
                     {"appeared", s.update.appeared},
                     {"untracked_px", s.update.untracked},
+                    {"rods_found", s.update.rods_found},
+                    {"rods_moved", s.update.rods_moved},
+                    {"rods_vanished", s.update.rods_vanished},
                     {"vanished", s.update.vanished},
                     {"largest_move_m", s.update.largest_move}});
   }

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <fmt/format.h>
 
+#include "long_grains.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/objects/detect.hpp"
 #include "telenano/surface/sampling.hpp"
@@ -57,6 +59,112 @@ void Picture::mark_changed(double x0, double y0, double x1, double y1) {
   for (std::size_t r = r0; r <= r1; ++r) {
     for (std::size_t c = c0; c <= c1; ++c) changed_[r * cells_x_ + c] = 1;
   }
+}
+
+void Picture::refind_rods(const surface::HeightMap& image, const objects::Detection& d, const ScanWindow& w,
+                          double pixel, const std::function<bool(double, double)>& followed, RescanUpdate& u) {
+  struct Long {
+    Vec3 a, b;  // the grain's axis ends in S, z 0 [m]
+    Vec3 mid;
+  };
+  std::vector<Long> longs;
+  for (const detail::LongGrain& g : detail::long_grains(image, d.mask_level, d.median, d.min_height, 2.0 * pixel)) {
+    const Vec3 mid = g.mid + Vec3(w.x0, w.y0, 0.0), half = 0.5 * g.axis * g.dir;
+    longs.push_back({mid - half, mid + half, mid});
+  }
+  // The known rods as units: a rigid rod, or a chain of joined segments
+  // (the world's elastic rods, docs/objects.md), seen in the window.
+  std::vector<objects::Rod>& rods = scene_.rods;
+  struct Unit {
+    std::size_t first = 0, last = 0;  // rods[first..last]
+    Vec3 end0, end1;
+  };
+  std::vector<Unit> units;
+  for (std::size_t k = 0; k < rods.size(); ++k) {
+    if (rods[k].joined && !units.empty()) {
+      units.back().last = k;
+      units.back().end1 = rods[k].end1_S;
+    } else {
+      units.push_back({k, k, rods[k].end0_S, rods[k].end1_S});
+    }
+  }
+  std::vector<std::size_t> known;
+  for (std::size_t k = 0; k < units.size(); ++k) {
+    const Vec3 mid = 0.5 * (units[k].end0 + units[k].end1);
+    if (inside(w, mid.x(), mid.y()) && followed(mid.x() - w.x0, mid.y() - w.y0)) known.push_back(k);
+  }
+  // How far a rod may have gone: as far as a sphere of its radius, or half its length (turned about an end).
+  const auto reach = [&](const Unit& n) {
+    return std::max(p_.match_radii * rods[n.first].radius, 0.5 * (n.end1 - n.end0).norm());
+  };
+  struct Pair {
+    double distance;
+    std::size_t known, found;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t k = 0; k < known.size(); ++k) {
+    const Unit& n = units[known[k]];
+    const Vec3 mid = 0.5 * (n.end0 + n.end1);
+    for (std::size_t i = 0; i < longs.size(); ++i) {
+      const double dist = (longs[i].mid - mid).head<2>().norm();
+      if (dist <= reach(n)) pairs.push_back({dist, k, i});
+    }
+  }
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  std::vector<bool> known_done(known.size(), false), taken(longs.size(), false);
+  std::vector<objects::Rod> pieces;
+  const double base = d.median;  // the window's substrate level: the rods rest on it
+  for (const Pair& pr : pairs) {
+    if (taken[pr.found]) continue;
+    taken[pr.found] = true;
+    const Unit& n = units[known[pr.known]];
+    const double radius = rods[n.first].radius;
+    const Vec3 up(0.0, 0.0, base + radius);
+    Vec3 a = longs[pr.found].a + up, b = longs[pr.found].b + up;
+    // A grain nearly as long as the unit is all of it: it keeps its length
+    // (a bend widens the grain, which shortens length - breadth).
+    const double known_length = (n.end1 - n.end0).norm(), seen_length = (b - a).norm();
+    if (!known_done[pr.known] && seen_length >= 0.9 * known_length && seen_length > 0.0) {
+      const Vec3 mid = 0.5 * (a + b), half = 0.5 * known_length / seen_length * (b - a);
+      a = mid - half;
+      b = mid + half;
+    }
+    // end0 stays the end nearer where end0 was.
+    if ((a - n.end0).head<2>().norm() > (b - n.end0).head<2>().norm()) std::swap(a, b);
+    if (known_done[pr.known]) {  // another long grain where the rod was: a piece of it
+      objects::Rod piece = rods[n.first];
+      piece.end0_S = a;
+      piece.end1_S = b;
+      piece.joined = false;
+      pieces.push_back(piece);
+      continue;
+    }
+    known_done[pr.known] = true;
+    ++u.rods_found;
+    if (std::max((a - n.end0).head<2>().norm(), (b - n.end1).head<2>().norm()) > pixel) ++u.rods_moved;
+    // The unit along the grain's axis, its segments in equal parts of it.
+    const auto segments = static_cast<double>(n.last - n.first + 1);
+    for (std::size_t k = n.first; k <= n.last; ++k) {
+      const double s0 = static_cast<double>(k - n.first) / segments,
+                   s1 = static_cast<double>(k - n.first + 1) / segments;
+      rods[k].end0_S = a + s0 * (b - a);
+      rods[k].end1_S = a + s1 * (b - a);
+    }
+  }
+  u.rods_found += pieces.size();
+  // Those not found again are gone; the pieces come after the rest.
+  std::vector<objects::Rod> next;
+  for (std::size_t k = 0, j = 0; k < units.size(); ++k) {
+    const bool in_window = j < known.size() && known[j] == k;
+    if (in_window && !known_done[j++]) {
+      ++u.rods_vanished;
+      continue;
+    }
+    next.insert(next.end(), rods.begin() + static_cast<std::ptrdiff_t>(units[k].first),
+                rods.begin() + static_cast<std::ptrdiff_t>(units[k].last + 1));
+  }
+  next.insert(next.end(), pieces.begin(), pieces.end());
+  rods = std::move(next);
 }
 
 RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanWindow& window, double t,
@@ -116,11 +224,13 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
     }
   }
 
-  // The spheres: those found replace those known in the window; a rod's grain is the rod's.
+  // The rods, then the spheres: those found replace those known in the window.
+  refind_rods(image, d, w, height.dx(), followed, u);
   const Vec3 shift(w.x0, w.y0, 0.0);
   std::vector<objects::Sphere> fresh;
   for (objects::Sphere s : found.scene.spheres) {
     s.centre_S += shift;
+    // A rod's grain (or a part the watershed cut off it) is the rod's.
     const bool on_rod = std::any_of(scene_.rods.begin(), scene_.rods.end(), [&](const objects::Rod& rod) {
       return distance_to_axis(s.centre_S, rod.end0_S, rod.end1_S) < rod.radius + 2.0 * height.dx();
     });

@@ -6,10 +6,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "telenano/imaging/world_image.hpp"
+#include "telenano/objects/detect.hpp"
 #include "telenano/objects/scene.hpp"
 #include "telenano/surface/height_map.hpp"
 
@@ -17,12 +19,15 @@ namespace telenano::imaging {
 
 // What a rescan changed in the picture.
 struct RescanUpdate {
-  std::size_t detected = 0;   // spheres found in the image
-  std::size_t moved = 0;      // known spheres found again, elsewhere by more than a pixel
-  std::size_t appeared = 0;   // spheres found where none was known
-  std::size_t vanished = 0;   // known spheres in the window no longer found
-  double largest_move = 0.0;  // [m]
-  std::size_t untracked = 0;  // image pixels where the tip had lost the surface, not taken
+  std::size_t detected = 0;       // spheres found in the image
+  std::size_t moved = 0;          // known spheres found again, elsewhere by more than a pixel
+  std::size_t appeared = 0;       // spheres found where none was known
+  std::size_t vanished = 0;       // known spheres in the window no longer found
+  double largest_move = 0.0;      // [m]
+  std::size_t untracked = 0;      // image pixels where the tip had lost the surface, not taken
+  std::size_t rods_found = 0;     // known rods found again, and pieces of them
+  std::size_t rods_moved = 0;     // known rods found again, an end elsewhere by more than a pixel
+  std::size_t rods_vanished = 0;  // known rods in the window no longer found
 };
 
 struct PictureParameters {
@@ -69,8 +74,11 @@ class Picture {
   // is its height image (the z sensor's trace), window-sized. Its particles
   // are found (objects/detect.hpp) and become the window's spheres; the
   // image without them becomes the window's substrate; its cells are new.
-  // Rods are kept as they were: they are not found in images yet, and their
-  // grains are not taken for spheres. `tracked` (optional, one flag per
+  // A long grain near a known rod (a rigid one, or a chain of joined
+  // segments) in the window is that rod, moved or turned (the closest
+  // first; a chain's segments in equal parts of the grain's axis), or a
+  // piece of it (the others); rods are not made where none was known. The
+  // rods' grains are not taken for spheres. `tracked` (optional, one flag per
   // pixel, runtime::rescan_height's) marks where a line followed the
   // surface; elsewhere the picture keeps its substrate, spheres and ages.
   // Throws InvalidParameter naming "rescan" when the image is not the
@@ -79,6 +87,9 @@ class Picture {
                             const std::vector<std::uint8_t>* tracked = nullptr);
 
  private:
+  void refind_rods(const surface::HeightMap& image, const objects::Detection& d, const ScanWindow& w, double pixel,
+                   const std::function<bool(double, double)>& followed, RescanUpdate& u);
+
   PictureParameters p_;
   surface::HeightMap substrate_;
   objects::Scene scene_;

@@ -101,7 +101,7 @@ class SessionRescans {
   RescanDriver driver_;
   double next_reference_ = 0.0;  // loop time of the next reference rescan [s]
   DriftTracker drift_;
-  const surface::HeightMap* dented_ = nullptr;            // the substrate with its dents, when set
+  const surface::HeightMap* dented_ = nullptr;           // the substrate with its dents, when set
   std::unique_ptr<deformation::SurfaceDeformer> dents_;  // follow_dents()'s own
 };
 

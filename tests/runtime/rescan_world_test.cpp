@@ -1,5 +1,5 @@
 // What a rescan images and what the picture takes: a plastic session's
-// dents, and not a fast scan's parachutes.
+// dents, not a fast scan's parachutes, a pushed tube where it went.
 //
 // A plastic session's dents in its rescans: the scripted operator presses
 // the tip into a flat substrate and lifts it; a rescan over the spot then
@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "quiet_afm.hpp"
+#include "sphere_push.hpp"
 #include "telenano/imaging/world_image.hpp"
 #include "telenano/runtime/session_rescans.hpp"
 #include "telenano/runtime/teleop_stack.hpp"
@@ -134,6 +135,58 @@ TEST(Rescanner, AFastRescansParachutesAreNoParticles) {
     highest = std::max(highest, surface::height_bilinear(rescanner.picture().substrate(), x, y));
   }
   EXPECT_LT(highest, 1e-9);
+}
+
+// A pushed tube in a session: the world's elastic tube (a chain of
+// segments on the object feed) pushed 60 nm near one end turns; the rescan
+// around it finds it where the slave has it.
+TEST(SessionRescans, ARescanFindsAPushedTubeWhereTheSlaveLeftIt) {
+  const auto flat = test::temp_path("rescan-rod-flat.gsf");
+  surface::write_gsf_file(flat, surface::make_height_map(128, 128, 2e-6, 2e-6));
+  StackConfig c = test::sphere_push_config(flat, 60e-9, 4.0);
+  c.objects = {};
+  constexpr double kRodRadius = 10e-9;  // [m]
+  c.objects.rods.push_back({Vec3(1e-6, 0.85e-6, 0.0), Vec3(1e-6, 1.15e-6, 0.0), kRodRadius, "cnt", false});
+  // The tip's side 1 nm from the tube's, 60 nm from its end0, apex 2 nm above the flat.
+  const double dz = test::kPushTipRadius + 2e-9 - kRodRadius;
+  const double reach = kRodRadius + test::kPushTipRadius + 1e-9;
+  c.start_xyz = Vec3(1e-6 - std::sqrt(reach * reach - dz * dz), 0.91e-6, 2e-9);
+  TeleopStack stack(c);
+  Session& s = stack.session();
+  RescanSettings settings;
+  settings.size = 400e-9;
+  settings.line_rate = 32.0;  // 64 lines in 2 s
+  SessionRescans rescans(s, stack.scan(), stack.object_world(), c.afm, settings, {});
+  const Rescan* done = nullptr;
+  bool asked = false;
+  for (int i = 0; i < 9000 && done == nullptr; ++i) {
+    s.tick();
+    if (!asked && s.latest().t > 2.0) {
+      rescans.request(rescans.rescanner().window_around(1.03e-6, 1e-6), "tube");
+      asked = true;
+    }
+    done = rescans.poll();
+  }
+  ASSERT_NE(done, nullptr) << "the rescan never finished";
+  // The slave's tube, end to end, and the picture's.
+  const objects::Scene truth = rescans.replica().scene();
+  const objects::Scene& seen = rescans.rescanner().picture().scene();
+  ASSERT_FALSE(truth.rods.empty());
+  ASSERT_EQ(seen.rods.size(), truth.rods.size()) << "one chain, as many segments";
+  const Vec3 t0 = truth.rods.front().end0_S, t1 = truth.rods.back().end1_S;
+  const Vec3 s0 = seen.rods.front().end0_S, s1 = seen.rods.back().end1_S;
+  const double px = done->window.width / 64.0;
+  std::printf("tube's end0 moved %.1f nm, end1 %.1f nm; found %.1f and %.1f nm off (pixel %.1f nm)\n",
+              1e9 * (t0 - Vec3(1e-6, 0.85e-6, t0.z())).norm(), 1e9 * (t1 - Vec3(1e-6, 1.15e-6, t1.z())).norm(),
+              1e9 * (s0 - t0).head<2>().norm(), 1e9 * (s1 - t1).head<2>().norm(), 1e9 * px);
+  EXPECT_EQ(done->update.rods_found, 1u);
+  EXPECT_EQ(done->update.rods_moved, 1u);
+  EXPECT_EQ(done->update.appeared, 0u) << "the tube's grain is no sphere";
+  EXPECT_GT((t0 - Vec3(1e-6, 0.85e-6, t0.z())).head<2>().norm(), 20e-9) << "the push moved the tube";
+  // Within two pixels: the chain is laid straight along the grain.
+  EXPECT_NEAR((s0 - t0).head<2>().norm(), 0.0, 2.0 * px);
+  EXPECT_NEAR((s1 - t1).head<2>().norm(), 0.0, 2.0 * px);
+  std::filesystem::remove(flat);
 }
 
 }  // namespace
