@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/core/pair_moments.hpp"
 #include "telenano/core/validate.hpp"
 
 namespace telenano::imaging {
@@ -35,23 +36,15 @@ Overlap overlap_of(Index nx, Index ny, Index sx, Index sy) noexcept {
 double ncc_at(const std::vector<double>& ref, const std::vector<double>& img, Index nx, Index ny, Index sx,
               Index sy) noexcept {
   const Overlap o = overlap_of(nx, ny, sx, sy);
-  double si = 0.0, sr = 0.0, sii = 0.0, srr = 0.0, sir = 0.0;
+  PairMoments m;
   for (Index r = o.r0; r < o.r1; ++r) {
     const double* irow = img.data() + r * nx;
     const double* rrow = ref.data() + (r + sy) * nx - sx;
-    for (Index c = o.c0; c < o.c1; ++c) {
-      const double a = irow[c], b = rrow[c];
-      si += a;
-      sr += b;
-      sii += a * a;
-      srr += b * b;
-      sir += a * b;
-    }
+    for (Index c = o.c0; c < o.c1; ++c) m.add(irow[c], rrow[c]);
   }
-  const auto n = static_cast<double>(o.count());
-  const double cov = sir - si * sr / n, vi = sii - si * si / n, vr = srr - sr * sr / n;
+  const double vi = m.var_x(), vr = m.var_y();
   if (!(vi > 0.0) || !(vr > 0.0)) return -1.0;
-  return cov / std::sqrt(vi * vr);
+  return m.cov() / std::sqrt(vi * vr);
 }
 
 // The vertex of the parabola through (-1, a), (0, b), (1, c), in (-0.5, 0.5)

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "telenano/core/pair_moments.hpp"
+
 namespace telenano::imaging::detail {
 
 std::vector<LongGrain> long_grains(const surface::HeightMap& image, double level, double base, double min_height,
@@ -38,19 +40,10 @@ std::vector<LongGrain> long_grains(const surface::HeightMap& image, double level
     for (std::size_t p : region) top = std::max(top, static_cast<double>(image.data[p]));
     if (top - base < min_height) continue;  // a residue of the z loop, not an object
     // Its centroid and principal axis (second moments of the pixel centres).
-    double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
-    for (std::size_t p : region) {
-      const double x = image.x_of_col(p % nx), y = image.y_of_row(p / nx);
-      sx += x;
-      sy += y;
-      sxx += x * x;
-      syy += y * y;
-      sxy += x * y;
-    }
-    const double m = static_cast<double>(region.size());
-    const double cx = sx / m, cy = sy / m;
-    const double vxx = sxx / m - cx * cx, vyy = syy / m - cy * cy, vxy = sxy / m - cx * cy;
-    const double angle = 0.5 * std::atan2(2.0 * vxy, vxx - vyy);
+    PairMoments mo;
+    for (std::size_t p : region) mo.add(image.x_of_col(p % nx), image.y_of_row(p / nx));
+    const double cx = mo.mean_x(), cy = mo.mean_y();
+    const double angle = 0.5 * std::atan2(2.0 * mo.cov(), mo.var_x() - mo.var_y());
     const double ux = std::cos(angle), uy = std::sin(angle);
     // Its extents along and across the axis, and a pixel's own extent each way.
     double a0 = 0.0, a1 = 0.0, b0 = 0.0, b1 = 0.0;
