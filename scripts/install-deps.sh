@@ -4,7 +4,8 @@
 #   install-deps.sh --tests    plus what the test suite needs (GoogleTest and Google
 #                              Benchmark, clang for the fuzzers, clang-format for the
 #                              style check, gwyddion for the
-#                              converter-bridge tests, debootstrap for the fresh-install check)
+#                              converter-bridge tests and its library for the
+#                              blind tip's comparison, debootstrap for the fresh-install check)
 # Checked on a fresh Debian 12 minbase by scripts/fresh-install-check.sh: a
 # package the build needs but this list does not name fails there.
 set -euo pipefail
@@ -25,6 +26,7 @@ test_pkgs=(
   clang libclang-rt-14-dev   # libFuzzer + sanitizer runtimes for the fuzz targets
   clang-format-14            # the style check (.clang-format)
   gwyddion                   # the optional converter for the formats we do not read natively
+  libgwyddion20-dev libglib2.0-dev   # Gwyddion's own blind tip estimate, compared with ours
   xvfb xauth                 # the GUI tests under xvfb-run
   iproute2                   # network-namespace tests (ip, tc netem)
   iptables libnetfilter-queue-dev   # ... the same delay and loss in user space where the kernel has no netem

@@ -43,6 +43,29 @@ if(TARGET telenano_net_tests)
   endif()
 endif()
 
+# Gwyddion's own blind tip estimation beside ours (libgwyddion20-dev and
+# libglib2.0-dev, installed with the tests); the comparison fails in CI
+# without it and is skipped elsewhere.
+if(TARGET telenano_imaging_tests)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(GWY_GLIB IMPORTED_TARGET glib-2.0 gobject-2.0)
+  find_path(GWY_INCLUDE_DIR libprocess/tip.h PATH_SUFFIXES gwyddion)
+  find_path(GWY_CONFIG_DIR gwyconfig.h PATH_SUFFIXES gwyddion)
+  find_library(GWY_PROCESS_LIB gwyprocess2)
+  find_library(GWY_BASE_LIB gwyddion2)
+  if(GWY_GLIB_FOUND AND GWY_INCLUDE_DIR AND GWY_CONFIG_DIR AND GWY_PROCESS_LIB AND GWY_BASE_LIB)
+    add_library(telenano_gwyddion_tip STATIC support/gwyddion_tip.cpp)
+    target_include_directories(telenano_gwyddion_tip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_include_directories(telenano_gwyddion_tip SYSTEM PRIVATE ${GWY_INCLUDE_DIR} ${GWY_CONFIG_DIR})
+    target_link_libraries(telenano_gwyddion_tip PUBLIC telenano::surface
+                          PRIVATE ${GWY_PROCESS_LIB} ${GWY_BASE_LIB} PkgConfig::GWY_GLIB telenano_options)
+    target_link_libraries(telenano_imaging_tests PRIVATE telenano_gwyddion_tip)
+    target_compile_definitions(telenano_imaging_tests PRIVATE TELENANO_HAVE_GWYDDION_TIP=1)
+  else()
+    message(STATUS "Gwyddion's library headers not found: the blind tip is not compared with Gwyddion's")
+  endif()
+endif()
+
 if(TARGET telenano_experiment_tests)
   target_compile_definitions(telenano_experiment_tests PRIVATE TELENANO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_link_libraries(telenano_experiment_tests PRIVATE nlohmann_json::nlohmann_json)

@@ -15,9 +15,13 @@
 
 #include <gtest/gtest.h>
 
+#include "samples.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/imaging/dilation.hpp"
 #include "telenano/imaging/tip_shape.hpp"
+#if TELENANO_HAVE_GWYDDION_TIP
+#include "gwyddion_tip.hpp"
+#endif
 
 namespace telenano::imaging {
 namespace {
@@ -157,11 +161,60 @@ TEST(BlindTip, BadArgumentsAreRefusedByName) {
   EXPECT_THROW((void)fit_tip_apex(surface::make_height_map(4, 5, 8e-9, 10e-9), "even"), InvalidParameter);
 }
 
-// Gwyddion's blind estimation (gwy_tip_estimate_full) is the same algorithm.
-// Comparing with it needs Gwyddion's library headers (libgwyddion20-dev, not
-// the program's package) and runs only where they are installed.
+// Gwyddion's blind estimation (gwy_tip_estimate_full) is the same
+// algorithm, on heights it quantises to 1/10000 of the image's range. On one
+// spike of the characterizer, imaged by the 10 nm tip, the two estimates
+// agree to a few of those steps and their apex radii to 1 %. On the whole
+// 8 x 8 array Gwyddion 2.62's, called so, falls below the tip that made the
+// image (docs/imaging.md, "The tip's shape"); ours stays an upper bound.
 TEST(BlindTip, AgreesWithGwyddionWhereItsLibraryIsInstalled) {
-  GTEST_SKIP() << "no comparison: Gwyddion's library headers (libprocess/tip.h) are not installed";
+#if TELENANO_HAVE_GWYDDION_TIP
+  surface::HeightMap one = surface::make_height_map(128, 128, 128 * kPx, 128 * kPx);
+  const double cot = 1.0 / std::tan(5.0 * std::numbers::pi / 180.0);
+  for (std::size_t r = 0; r < one.yres; ++r)
+    for (std::size_t c = 0; c < one.xres; ++c)
+      one.set(r, c, std::max(0.0, 60e-9 - cot * std::hypot(one.x_of_col(c) - 128.3e-9, one.y_of_row(r) - 127.8e-9)));
+  const surface::HeightMap truth = true_tip(10e-9);
+  struct Compared {
+    double differ = 0.0, below_ours = 0.0, below_theirs = 0.0, r_ours = 0.0, r_theirs = 0.0, step = 0.0;
+  };
+  const auto compare = [&](const surface::HeightMap& surface) {
+    const surface::HeightMap image = dilate(surface, truth, "image");
+    const BlindTip ours = estimate_tip(image, {kTipPx, 0.0, 50}, "image");
+    const test::GwyddionTip theirs = test::gwyddion_estimate_tip(image, kTipPx, 0.0);
+    EXPECT_GT(theirs.refinements, 0);
+    Compared k;
+    const auto [lo, hi] = image.z_range();
+    k.step = (hi - lo) / 10000.0;  // Gwyddion's height step [m]
+    for (std::size_t i = 0; i < ours.tip.data.size(); ++i) {
+      const double t = truth.data[i], a = ours.tip.data[i], b = theirs.tip.data[i];
+      k.differ = std::max(k.differ, std::abs(a - b));
+      k.below_ours = std::max(k.below_ours, t - a);
+      k.below_theirs = std::max(k.below_theirs, t - b);
+    }
+    k.r_ours = fit_tip_apex(ours.tip, "ours").apex_radius;
+    k.r_theirs = fit_tip_apex(theirs.tip, "Gwyddion's").apex_radius;
+    std::printf(
+        "%zu px: the tips differ by %.3f nm at most (%.1f of Gwyddion's steps); below the true tip by %.3f nm, "
+        "Gwyddion's by %.3f nm; apex %.2f nm, Gwyddion's %.2f nm\n",
+        image.xres, 1e9 * k.differ, k.differ / k.step, 1e9 * k.below_ours, 1e9 * k.below_theirs, 1e9 * k.r_ours,
+        1e9 * k.r_theirs);
+    return k;
+  };
+  const Compared single = compare(one);
+  EXPECT_LE(single.differ, 5.0 * single.step);
+  EXPECT_NEAR(single.r_ours, single.r_theirs, 0.01 * single.r_theirs);
+  EXPECT_LE(single.below_theirs, 5.0 * single.step);
+  const Compared array = compare(spikes());
+  EXPECT_LE(array.below_ours, 1e-13) << "ours is an upper bound (to float rounding)";
+  EXPECT_NEAR(array.r_ours, 10e-9, 0.25 * 10e-9);
+#else
+  const std::string why =
+      "no comparison: Gwyddion's library headers (libgwyddion20-dev, libglib2.0-dev) were not found when the tests "
+      "were configured; scripts/install-deps.sh --tests installs them";
+  if (test::running_in_ci()) FAIL() << why;
+  GTEST_SKIP() << why;
+#endif
 }
 
 }  // namespace
