@@ -120,6 +120,18 @@ TEST(MasterGuiRescan, ARescanAskedInThePanelComesBackFromTheStationWithThePushed
   EXPECT_GT(held.differs, 1e-11) << "the station's image changed the substrate somewhere";
   EXPECT_LT(held.worst, 1e-15);
 
+  // The Tip panel takes the station's image: the blind estimate on it.
+  gui::TipFields& tip = app.tip_fields();
+  tip.source = gui::TipSource::kRescan;
+  tip.tip_px = 9;  // 42 nm across on the rescan's 4.69 nm pixels
+  gui::test::press(h, app, "Tip");
+  ASSERT_TRUE(gui::test::job_succeeds(h, app, "Estimate tip"));
+  const std::optional<gui::TipEstimate>& est = app.tip_worker().estimate();
+  ASSERT_TRUE(est.has_value());
+  EXPECT_EQ(est->source, "the newest rescan");
+  EXPECT_EQ(est->tip.xres, 9u);
+  EXPECT_EQ(est->tip.xreal, 9.0 * r.height->dx()) << "on the station's image's pixels";
+
   // A scan the station refuses: 513 lines at 0.5 Hz, past the 600 s a hold may last.
   runtime::RescanSettings slow = app.rescan_settings();
   slow.px = 512;

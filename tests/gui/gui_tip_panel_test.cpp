@@ -66,23 +66,6 @@ GuiOptions panels_only() {
   return o;
 }
 
-// Frames until the tip worker is idle (a guard against a hang, not a timing check).
-bool tip_job_ends(GuiHarness& h, GuiApp& app) {
-  return eventually([&] { return !app.tip_worker().busy(); }, [&] { h.frame(app); });
-}
-
-// Presses `button`, then draws frames until the job it started has ended;
-// fails with the panel's error, or when no job started or it hangs.
-::testing::AssertionResult job_succeeds(GuiHarness& h, GuiApp& app, const char* button) {
-  press(h, app, button);
-  if (!app.error().empty()) return ::testing::AssertionFailure() << button << ": " << app.error();
-  if (!app.tip_worker().busy()) return ::testing::AssertionFailure() << button << " started no job";
-  if (!tip_job_ends(h, app)) return ::testing::AssertionFailure() << button << ": the job hangs";
-  h.frame(app);
-  if (!app.error().empty()) return ::testing::AssertionFailure() << button << ": " << app.error();
-  return ::testing::AssertionSuccess();
-}
-
 TEST(GuiTipPanel, EstimateFromTheSessionsScanGivesTheKnownApexRadius) {
   TELENANO_REQUIRE_GL();
   const Imaged m = imaged_characterizer("tip-panel-estimate.gsf");
