@@ -71,6 +71,11 @@ experiment::FrameTimer graphics_frame_timer(const experiment::ExperimentConfig& 
 #endif
 }
 
+// What the hand felt in a touch, as both touches' --json gives it (summary.json has the same keys).
+nlohmann::json hand_keys(const experiment::HandMetrics& m) {
+  return {{"hand_jitter_N", m.jitter_N}, {"hand_peak_N", m.peak_N}, {"free_rms_N", m.free_rms_N}};
+}
+
 void run_experiment(const ExperimentOptions& o) {
   // The pushing experiments and drift start from their own defaults
   // (configs/push-particle.toml, push-rod.toml, drift.toml).
@@ -90,6 +95,7 @@ void run_experiment(const ExperimentOptions& o) {
            {"jump_off_separation_m", r.jump_off_separation_m},
            {"predicted_jump_in_separation_m", r.predicted.jump_in_separation},
            {"predicted_jump_off_separation_m", r.predicted.jump_off_separation}};
+    doc.update(hand_keys(r.hand));
     if (!o.json)
       std::cout << fmt::format(
           "touch-z: pull-off {:.1f} nN, max repulsive {:.1f} nN, jump-in at {:.3f} nm (predicted {:.3f}), "
@@ -103,6 +109,7 @@ void run_experiment(const ExperimentOptions& o) {
            {"fy_min_N", r.fy_min_N},
            {"fy_max_N", r.fy_max_N},
            {"contact_ticks", r.contact_ticks}};
+    doc.update(hand_keys(r.hand));
     if (!o.json)
       std::cout << fmt::format(
           "touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n", 1e9 * r.fx_min_N,

@@ -40,6 +40,21 @@ double instability(const slave::TipInteraction& ti, bool attached, double c, dou
   return g_to;
 }
 
+// The hand's keys of both summaries (HandMetrics, hand_metrics.hpp).
+nlohmann::json hand_metric_keys(const HandMetrics& m) {
+  return {{"hand_jitter_N", m.jitter_N},
+          {"hand_peak_N", m.peak_N},
+          {"hand_jitter_fraction", m.jitter_fraction},
+          {"free_rms_N", m.free_rms_N},
+          {"free_ticks", m.free_ticks}};
+}
+
+// `summary` with the hand's keys added.
+nlohmann::json with_hand(nlohmann::json summary, const HandMetrics& m) {
+  summary.update(hand_metric_keys(m));
+  return summary;
+}
+
 }  // namespace
 
 JumpPrediction predict_jumps(const slave::TipInteraction& ti) {
@@ -88,22 +103,24 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
     seen_contact = seen_contact || row.contact;
     was = row.contact;
   }
+  r.hand = hand_metrics(r.trace);
   if (!out.empty()) {
     write_outputs(r.trace,
-                  {{"pull_off_N", r.pull_off_N},
-                   {"max_repulsive_N", r.max_repulsive_N},
-                   {"jump_in_separation_m", r.jump_in_separation_m},
-                   {"jump_off_separation_m", r.jump_off_separation_m},
-                   {"min_force_before_contact_N", r.min_force_before_contact_N},
-                   {"max_hand_force_N", r.max_hand_force_N},
-                   {"contact_ticks", r.contact_ticks},
-                   {"ticks", r.trace.size()},
-                   {"predicted",
-                    {{"jump_in_separation_m", r.predicted.jump_in_separation},
-                     {"jump_off_separation_m", r.predicted.jump_off_separation},
-                     {"pull_off_N", r.predicted.pull_off_force},
-                     {"compliance_m_per_N", r.predicted.compliance}}},
-                   {"config", config.source}},
+                  with_hand({{"pull_off_N", r.pull_off_N},
+                             {"max_repulsive_N", r.max_repulsive_N},
+                             {"jump_in_separation_m", r.jump_in_separation_m},
+                             {"jump_off_separation_m", r.jump_off_separation_m},
+                             {"min_force_before_contact_N", r.min_force_before_contact_N},
+                             {"max_hand_force_N", r.max_hand_force_N},
+                             {"contact_ticks", r.contact_ticks},
+                             {"ticks", r.trace.size()},
+                             {"predicted",
+                              {{"jump_in_separation_m", r.predicted.jump_in_separation},
+                               {"jump_off_separation_m", r.predicted.jump_off_separation},
+                               {"pull_off_N", r.predicted.pull_off_force},
+                               {"compliance_m_per_N", r.predicted.compliance}}},
+                             {"config", config.source}},
+                            r.hand),
                   {"z-direction touch (Fig. 8): master approach, contact, retract", {1}, {2}}, out);
   }
   return r;
@@ -145,18 +162,20 @@ TouchXyResult run_touch_xy(const ExperimentConfig& config, const std::filesystem
     r.fz_max_N = std::max(r.fz_max_N, row.f_T_S.z());
     if (row.contact) ++r.contact_ticks;
   }
+  r.hand = hand_metrics(r.trace);
   if (!out.empty()) {
     write_outputs(r.trace,
-                  {{"fx_min_N", r.fx_min_N},
-                   {"fx_max_N", r.fx_max_N},
-                   {"fy_min_N", r.fy_min_N},
-                   {"fy_max_N", r.fy_max_N},
-                   {"fz_min_N", r.fz_min_N},
-                   {"fz_max_N", r.fz_max_N},
-                   {"contact_ticks", r.contact_ticks},
-                   {"ticks", r.trace.size()},
-                   {"start_m", {r.start_S.x(), r.start_S.y(), r.start_S.z()}},
-                   {"config", config.source}},
+                  with_hand({{"fx_min_N", r.fx_min_N},
+                             {"fx_max_N", r.fx_max_N},
+                             {"fy_min_N", r.fy_min_N},
+                             {"fy_max_N", r.fy_max_N},
+                             {"fz_min_N", r.fz_min_N},
+                             {"fz_max_N", r.fz_max_N},
+                             {"contact_ticks", r.contact_ticks},
+                             {"ticks", r.trace.size()},
+                             {"start_m", {r.start_S.x(), r.start_S.y(), r.start_S.z()}},
+                             {"config", config.source}},
+                            r.hand),
                   {"x-y direction touch (Fig. 9): the tip moved into a feature's flank and back", {0}, {0, 1, 2}}, out);
   }
   return r;

@@ -2,13 +2,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
 #include "temp_path.hpp"
 
 namespace telenano::experiment {
@@ -26,15 +31,67 @@ ExperimentConfig reduced() {
   return c;
 }
 
-std::filesystem::path out_dir(const char* name) {
-  return test::temp_path(std::string("exp-") + name);
-}
+std::filesystem::path out_dir(const char* name) { return test::temp_path(std::string("exp-") + name); }
 
 bool is_png(const std::filesystem::path& p) {
   std::ifstream f(p, std::ios::binary);
   char sig[8] = {};
   f.read(sig, 8);
   return f && std::string(sig + 1, 3) == "PNG" && std::filesystem::file_size(p) > 10000;
+}
+
+// The hand force (hand_fx_N .. hand_fz_N) and the contact flag of each row of trace.csv.
+struct CsvHand {
+  std::vector<std::array<double, 3>> f;
+  std::vector<int> contact;
+};
+
+CsvHand read_csv_hand(const std::filesystem::path& csv_path) {
+  std::ifstream csv(csv_path);
+  std::string line;
+  std::getline(csv, line);  // the header: hand_fx_N is column 11, contact column 16
+  CsvHand h;
+  while (std::getline(csv, line)) {
+    std::stringstream ss(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(ss, cell, ',')) v.push_back(std::stod(cell));
+    h.f.push_back({v.at(11), v.at(12), v.at(13)});
+    h.contact.push_back(static_cast<int>(v.at(16)));
+  }
+  return h;
+}
+
+// The summary's hand keys against the same figures recomputed here from trace.csv.
+void expect_hand_keys_match_the_trace(const std::filesystem::path& dir) {
+  const CsvHand h = read_csv_hand(dir / "trace.csv");
+  ASSERT_GT(h.f.size(), 2u);
+  double step2 = 0.0, peak = 0.0, free2 = 0.0;
+  std::size_t free_n = 0;
+  bool touched = false;
+  for (std::size_t k = 0; k < h.f.size(); ++k) {
+    const double n2 = h.f[k][0] * h.f[k][0] + h.f[k][1] * h.f[k][1] + h.f[k][2] * h.f[k][2];
+    peak = std::max(peak, std::sqrt(n2));
+    if (k > 0)
+      for (std::size_t i = 0; i < 3; ++i) step2 += (h.f[k][i] - h.f[k - 1][i]) * (h.f[k][i] - h.f[k - 1][i]);
+    touched = touched || h.contact[k] != 0;
+    if (!touched) {
+      free2 += n2;
+      ++free_n;
+    }
+  }
+  const double jitter = std::sqrt(step2 / static_cast<double>(h.f.size() - 1));
+  const double free_rms = free_n > 0 ? std::sqrt(free2 / static_cast<double>(free_n)) : 0.0;
+  const auto j = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  for (const char* k : {"hand_jitter_N", "hand_peak_N", "hand_jitter_fraction", "free_rms_N", "free_ticks"})
+    ASSERT_TRUE(j.contains(k) && j[k].is_number()) << k;
+  EXPECT_GT(j["hand_jitter_N"].get<double>(), 0.0);
+  EXPECT_GE(j["free_rms_N"].get<double>(), 0.0);
+  EXPECT_NEAR(j["hand_jitter_N"].get<double>(), jitter, 1e-9 * jitter);
+  EXPECT_NEAR(j["hand_peak_N"].get<double>(), peak, 1e-12 * peak);
+  EXPECT_NEAR(j["hand_jitter_fraction"].get<double>(), jitter / peak, 1e-9 * jitter / peak);
+  EXPECT_NEAR(j["free_rms_N"].get<double>(), free_rms, 1e-9 * free_rms + 1e-300);
+  EXPECT_EQ(j["free_ticks"].get<std::size_t>(), free_n);
 }
 
 }  // namespace
@@ -67,6 +124,11 @@ TEST(TouchZ, ReproducesFig8WithThePredictedJumps) {
   for (const char* k : {"pull_off_N", "max_repulsive_N", "jump_in_separation_m", "jump_off_separation_m"})
     EXPECT_TRUE(j[k].is_number()) << k;
   EXPECT_EQ(j["pull_off_N"].get<double>(), r.pull_off_N);
+  // The hand's keys beside the old ones; the peak is the largest hand force the summary already had.
+  expect_hand_keys_match_the_trace(dir);
+  EXPECT_EQ(j["hand_peak_N"].get<double>(), j["max_hand_force_N"].get<double>());
+  // The tip starts 20 nm above the surface: free ticks before the jump-in.
+  EXPECT_GT(r.hand.free_ticks, 100u);
   EXPECT_TRUE(is_png(dir / "force.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "session.tnrec"));
   std::filesystem::remove_all(dir);
@@ -82,6 +144,8 @@ TEST(TouchXy, PushingIntoAFlankGivesALateralForceAgainstTheMotion) {
   EXPECT_GT(r.fz_max_N, 20e-9);
   // Attraction on leaving the flank: a +x pull (the adhesion) before the jump-off.
   EXPECT_GT(r.fx_max_N, 5e-9);
+  expect_hand_keys_match_the_trace(dir);
+  EXPECT_GT(r.hand.peak_N, 0.0);
   EXPECT_TRUE(is_png(dir / "force.png"));
   std::filesystem::remove_all(dir);
 }

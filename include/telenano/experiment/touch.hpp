@@ -14,6 +14,9 @@
 // (MD jump-in at h0, jump-off at the rigid jump-off separation).
 //
 // touch-xy (Fig. 9): the tip beside a feature, moved along x into its flank and back.
+//
+// Both summaries also hold what the hand felt (HandMetrics): hand_jitter_N,
+// hand_peak_N, hand_jitter_fraction, free_rms_N and free_ticks.
 #pragma once
 
 #include <filesystem>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "telenano/experiment/config.hpp"
+#include "telenano/experiment/hand_metrics.hpp"
 #include "telenano/experiment/trace.hpp"
 
 namespace telenano::experiment {
@@ -46,6 +50,7 @@ struct TouchZResult {
   double jump_off_separation_m = 0.0;       // s at the first tick free again [m]
   double max_hand_force_N = 0.0;            // largest |f_DM| sent to the hand [N]
   std::size_t contact_ticks = 0;
+  HandMetrics hand;  // what the hand felt (hand_metrics.hpp)
   JumpPrediction predicted;
   runtime::StackConfig stack;  // the stack the run used (device "replay" over session.tnrec repeats it)
 };
@@ -63,6 +68,7 @@ struct TouchXyResult {
   double fy_min_N = 0.0, fy_max_N = 0.0;
   double fz_min_N = 0.0, fz_max_N = 0.0;
   std::size_t contact_ticks = 0;
+  HandMetrics hand;             // what the hand felt (hand_metrics.hpp)
   Vec3 start_S = Vec3::Zero();  // where the undeflected tip started [m]
   runtime::StackConfig stack;   // the stack the run used, as for touch-z
 };
