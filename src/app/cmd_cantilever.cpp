@@ -11,6 +11,7 @@
 #include "telenano/core/constants.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/physics/cantilever.hpp"
+#include "telenano/slave/force_sensor.hpp"
 
 namespace telenano::app {
 namespace {
@@ -19,6 +20,7 @@ struct CantileverOptions {
   double length = 0, width = 0, thickness = 0, tip_height = 0, tilt_deg = 0, poisson = 0.27;
   std::optional<double> kz, youngs, yield, density;
   double temperature = kRoomTemperature;
+  double sensitivity = 34.4e-9;  // normal bridge sensitivity [m/V] (paper Sec. 5)
   bool json = false;
 };
 
@@ -68,6 +70,11 @@ void run(const CantileverOptions& o) {
   j["dtheta_per_fz"] = c->dtheta_per_fz();
   j["torsion_design_ratio"] = c->torsion_design_ratio();
   j["thermal_noise"] = c->thermal_noise(o.temperature);
+  // The lateral channel (docs/slave.md, "Lateral channel"): the tip-referred
+  // torsional stiffness, the twist's share of d_y and the end-angle sensitivity.
+  j["k_lateral_N_per_m"] = c->k_phi();
+  j["torsion_fraction"] = c->torsion_fraction();
+  j["lateral_sensitivity_m_per_V"] = slave::lateral_sensitivity_from_normal(o.sensitivity, *c);
   if (o.youngs && o.yield) {
     j["fz_max"] = *c->max_normal_force();
     j["dtheta_max"] = *c->max_deflection();
@@ -83,10 +90,12 @@ void run(const CantileverOptions& o) {
       "  ky    = {:.6g} N/m\n  kx    = {:.6g} N/m\n"
       "  d_theta = {:.6g} m/N * Fx + {:.6g} m/N * Fz\n"
       "  wH/(lt) = {:.4g} (torsion-only lateral sensing wants >> 1)\n"
-      "  thermal noise = {:.4g} m rms at {:g} K\n",
+      "  thermal noise = {:.4g} m rms at {:g} K\n"
+      "  lateral: twist share of d_y = {:.4g}, sensitivity = {:.6g} m/V of H phi\n",
       o.length, o.width, o.thickness, o.tip_height, o.tilt_deg, o.poisson, c->kz(), c->S(), c->kxz(), c->k_phi(),
       c->ky(), c->kx(), c->dtheta_per_fx(), c->dtheta_per_fz(), c->torsion_design_ratio(),
-      c->thermal_noise(o.temperature), o.temperature);
+      c->thermal_noise(o.temperature), o.temperature, c->torsion_fraction(),
+      j["lateral_sensitivity_m_per_V"].get<double>());
   if (j.contains("fz_max"))
     std::cout << fmt::format("  Fz_max = {:.4g} N, d_theta_max = {:.4g} m (yield)\n", j["fz_max"].get<double>(),
                              j["dtheta_max"].get<double>());
@@ -108,6 +117,8 @@ const RegisterCommand kCantilever("cantilever", [](CLI::App& parent) {
   cmd->add_option("--yield-strength", o->yield, "Yield strength Sy [Pa] (with E: failure limits)");
   cmd->add_option("--density", o->density, "Density [kg/m^3] (with E: resonance frequency)");
   cmd->add_option("--temperature", o->temperature, "Temperature for thermal noise [K]")->capture_default_str();
+  cmd->add_option("--sensitivity", o->sensitivity, "Normal bridge sensitivity [m/V] (for the lateral one)")
+      ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print a JSON object (SI values)");
   cmd->callback([o] { run(*o); });
 });

@@ -215,6 +215,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
                       {"drift_z", &s.afm.stage.axes[2].drift_rate}});
 
   r.number("sensor", "sensitivity", s.afm.sensor.sensitivity);
+  // Absent: the end-angle detector's value from `sensitivity` (docs/slave.md, "Lateral channel").
+  r.number("sensor", "lateral_sensitivity", s.afm.sensor.lateral_sensitivity);
   r.number("sensor", "electronic_noise", s.afm.sensor.electronic_noise);
   r.integer("sensor", "adc_bits", s.afm.sensor.adc_bits);
   r.number("sensor", "temperature", s.afm.sensor.temperature);

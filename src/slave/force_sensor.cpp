@@ -9,9 +9,13 @@
 
 namespace telenano::slave {
 
+double lateral_sensitivity_from_normal(double normal_sensitivity, const physics::Cantilever& cantilever) noexcept {
+  return normal_sensitivity * cantilever.slope_per_deflection() / cantilever.twist_per_lateral_displacement();
+}
+
 ForceSensor::ForceSensor(const BridgeParameters& params, const physics::Cantilever& cantilever) : p_(params) {
   require_positive("sensor.sensitivity", p_.sensitivity);
-  require_positive("sensor.lateral_sensitivity", p_.lateral_sensitivity);
+  if (p_.lateral_sensitivity) require_positive("sensor.lateral_sensitivity", *p_.lateral_sensitivity);
   require_non_negative("sensor.electronic_noise", p_.electronic_noise);
   require_positive("sensor.adc_range", p_.adc_range);
   if (p_.adc_bits < 1 || p_.adc_bits > 31) {
@@ -21,10 +25,13 @@ ForceSensor::ForceSensor(const BridgeParameters& params, const physics::Cantilev
   dfx_ = cantilever.dtheta_per_fx();
   dfz_ = cantilever.dtheta_per_fz();
   lateral_compliance_ = 1.0 / cantilever.k_phi() + 1.0 / cantilever.ky();
+  torsion_fraction_ = cantilever.torsion_fraction();
+  k_phi_ = cantilever.k_phi();
+  lateral_sensitivity_ = p_.lateral_sensitivity.value_or(lateral_sensitivity_from_normal(p_.sensitivity, cantilever));
   // Equipartition: <d^2> = kB T / k for the bending mode (k = kz) and for the
-  // lateral channel (k the series torsion + lateral bending stiffness).
+  // torsion mode that the lateral channel sees (<y_phi^2> = kB T / k_phi).
   thermal_rms_ = cantilever.thermal_noise(p_.temperature);
-  lateral_thermal_rms_ = std::sqrt(kBoltzmann * p_.temperature * lateral_compliance_);
+  lateral_thermal_rms_ = std::sqrt(kBoltzmann * p_.temperature / k_phi_);
   lsb_ = 2.0 * p_.adc_range / std::ldexp(1.0, p_.adc_bits);
 }
 
@@ -43,12 +50,12 @@ double ForceSensor::quantise(double v, bool& saturated) const noexcept {
 
 BridgeReading ForceSensor::measure(double deflection, double lateral_deflection, Rng& rng) const noexcept {
   BridgeReading r;
-  double d = deflection, dy = lateral_deflection;
+  double d = deflection, dy = torsion_fraction_ * lateral_deflection;
   if (thermal_rms_ > 0.0) {
     d += thermal_rms_ * rng.normal();
     dy += lateral_thermal_rms_ * rng.normal();
   }
-  double v = d / p_.sensitivity, vy = dy / p_.lateral_sensitivity;
+  double v = d / p_.sensitivity, vy = dy / lateral_sensitivity_;
   if (p_.electronic_noise > 0.0) {
     v += p_.electronic_noise * rng.normal();
     vy += p_.electronic_noise * rng.normal();
@@ -56,7 +63,7 @@ BridgeReading ForceSensor::measure(double deflection, double lateral_deflection,
   r.voltage = quantise(v, r.saturated);
   r.lateral_voltage = quantise(vy, r.saturated);
   r.deflection = r.voltage * p_.sensitivity;
-  r.lateral_deflection = r.lateral_voltage * p_.lateral_sensitivity;
+  r.lateral_deflection = r.lateral_voltage * lateral_sensitivity_ / torsion_fraction_;
   return r;
 }
 

@@ -65,8 +65,8 @@ TEST(Cantilever, FailureResonanceNoiseAndDesignCheck) {
   EXPECT_NEAR(c.kz(), 15.32, 0.01);
   EXPECT_NEAR(*c.max_deflection(), 2.0 * 155e-6 * 155e-6 * 7e9 / (3.0 * 169e9 * 3e-6), 1e-15);
   EXPECT_NEAR(*c.max_normal_force(), 50e-6 * 9e-12 * 7e9 / (6.0 * 155e-6), 1e-12);
-  const double f0 = 1.87510407 * 1.87510407 / (2.0 * kPi) * 3e-6 / (155e-6 * 155e-6) *
-                    std::sqrt(169e9 / (12.0 * 2329.0));
+  const double f0 =
+      1.87510407 * 1.87510407 / (2.0 * kPi) * 3e-6 / (155e-6 * 155e-6) * std::sqrt(169e9 / (12.0 * 2329.0));
   EXPECT_NEAR(*c.resonance_frequency(), f0, 1e-6);
   EXPECT_NEAR(*c.resonance_frequency(), 171.8e3, 0.1e3);
   EXPECT_NEAR(c.thermal_noise(300.0), std::sqrt(kBoltzmann * 300.0 / c.kz()), 1e-20);
@@ -102,6 +102,34 @@ TEST(Cantilever, RejectsBadParametersNamingThem) {
   p = paper_example();
   p.density = 0.0;
   EXPECT_EQ(name_of(p), "density");
+}
+
+// Torsion (Neumeister & Ducker 1994): k_rot = G w t^3 / (3 l), G = E / (2 (1 + nu)),
+// referred to the tip k_phi = k_rot / H^2. With E w t^3 = 4 l^3 kz (eq. 1) this is
+// the paper's 2 kz / (3 (1 + nu) S^2). Hand values (l = 155, w = 50, t = H = 3 um, nu = 0.27):
+//   kz = 8 N/m (calibrated):          k_phi = 11210.26538349373 N/m
+//   kz from E = 169 GPa (15.317 N/m): k_phi = G w t^3 / (3 l H^2) = 21463.04292608586 N/m
+TEST(Cantilever, TorsionFromTheRectangularSection) {
+  const Cantilever c(paper_example());
+  EXPECT_NEAR(c.k_phi(), 11210.26538349373, 1e-9 * 11210.26538349373);
+  CantileverParameters p = paper_example();
+  p.kz.reset();
+  p.youngs_modulus = 169e9;
+  const Cantilever ce(p);
+  const double g = 169e9 / (2.0 * 1.27);
+  EXPECT_NEAR(ce.k_phi(), g * 50e-6 * 27e-18 / (3.0 * 155e-6 * 9e-12), 1e-9 * ce.k_phi());
+  EXPECT_NEAR(ce.k_phi(), 21463.04292608586, 1e-9 * 21463.04292608586);
+}
+
+// The end angles per metre of tip motion and the twist's share of d_y:
+// 3/(2 l) = 9677.419354838710 rad/m, 1/H = 333333.3333333333 rad/m,
+// ky / (k_phi + ky) = 2222.222 / 13432.488 = 0.16543638732088584.
+TEST(Cantilever, EndAnglesAndTorsionFraction) {
+  const Cantilever c(paper_example());
+  EXPECT_NEAR(c.slope_per_deflection(), 9677.419354838710, 1e-9 * 9677.419354838710);
+  EXPECT_NEAR(c.twist_per_lateral_displacement(), 333333.3333333333, 1e-9 * 333333.3333333333);
+  EXPECT_NEAR(c.torsion_fraction(), 0.16543638732088584, 1e-9 * 0.16543638732088584);
+  EXPECT_NEAR(c.torsion_fraction() * c.lateral_deflection(1e-9), 1e-9 / c.k_phi(), 1e-24);
 }
 
 TEST(Cantilever, QueriesAllocateNothing) {

@@ -9,7 +9,7 @@
 //   [forces]     van_der_waals, hamaker, capillary, relative_humidity, friction_coefficient
 //   [cantilever] length, width, thickness, tip_height, kz, tilt_deg, poisson,
 //                youngs_modulus, yield_strength, density
-//   [sensor]     sensitivity, electronic_noise, adc_bits, temperature
+//   [sensor]     sensitivity, lateral_sensitivity, electronic_noise, adc_bits, temperature
 //   [stage]      sensor_noise (the three axes'), drift_x, drift_y, drift_z (the axes' drift_rate [m/s])
 //   [master]     device, spec, profile, depth, approach_time, hold_time,
 //                retract_time, width, period, cycles

@@ -50,6 +50,18 @@ class Cantilever {
   // Lateral deflection d_y = Fy/k_phi + Fy/ky [m] from Fy [N] (eq. 2).
   double lateral_deflection(double fy) const noexcept { return fy / kphi_ + fy / ky_; }
 
+  // The twist's share of d_y, (1/k_phi) / (1/k_phi + 1/ky) = ky / (k_phi + ky) [-]:
+  // the part of the lateral tip motion that turns the beam's end (lateral
+  // bending moves it in its own plane).
+  double torsion_fraction() const noexcept { return ky_ / (kphi_ + ky_); }
+  // End angles per metre of tip motion, for a detector that reads the beam's
+  // end angle (docs/slave.md, "Lateral channel"): the slope of an end-loaded
+  // beam is 3 d / (2 l) [rad/m]; the twist is phi = y_phi / H for a
+  // torsional tip displacement y_phi, since k_phi is referred to the tip
+  // (k_phi = k_rot / H^2, Neumeister & Ducker 1994) [rad/m].
+  double slope_per_deflection() const noexcept { return 1.5 / p_.length; }
+  double twist_per_lateral_displacement() const noexcept { return 1.0 / p_.tip_height; }
+
   // eq. 3: largest deflection 2 l^2 Sy/(3 E t) [m] and normal force
   // w t^2 Sy/(6 l) [N] before yield; empty without E and Sy (E only for d_max).
   std::optional<double> max_deflection() const noexcept;

@@ -1,11 +1,18 @@
 // The piezoresistive deflection sensor of the slave's cantilever and the tip
 // force estimated from it (paper Sec. 3.2, 5).
 //
-// Chain, per channel (normal d_theta, lateral d_y), each substep:
-//   deflection d [m] + thermal noise N(0, kB T / k)  (equipartition, k = kz or the lateral stiffness)
-//   -> Wheatstone bridge  V = d / sensitivity  [V]  (paper: 34.4 nm/V, calibrated on hard silicon)
+// Chain, per channel, each substep:
+//   coordinate d [m] + thermal noise N(0, kB T / k)  (equipartition)
+//   -> bridge  V = d / sensitivity  [V]
 //   -> + electronic noise N(0, sigma_V^2)  -> ADC: clamp to +-range, quantise to 2 range / 2^bits
-//   -> measured deflection d_m = V_adc * sensitivity.
+//   -> measured coordinate d_m = V_adc * sensitivity.
+// Normal channel: d = d_theta, k = kz, 34.4 nm/V (paper Sec. 5, calibrated on
+// hard silicon). Lateral channel: d = y_phi = H phi, the twist's share of d_y
+// (Cantilever::torsion_fraction(); lateral bending does not turn the beam's
+// end), k = k_phi (the torsional stiffness referred to the tip), and by
+// default the sensitivity s_n (3 H) / (2 l) that one detector gain per radian
+// of end angle gives (docs/slave.md, "Lateral channel"): 0.999 nm/V for the
+// paper's beam. The reading reports d_y = y_phi / torsion_fraction.
 // The thermal term is a fresh sample each substep: with the quasi-static
 // cantilever the first flexural mode (172 kHz for the paper's beam) is
 // faster than the substep and its fluctuation appears as white noise of the
@@ -20,11 +27,12 @@
 //     f = d_theta / (dtheta_per_fx n_x + dtheta_per_fz n_z);
 //   kDecoupled: the probe moves in y-z only (paper Sec. 3.2's decoupled force
 //     feedback), Fx = 0 and Fz = d_theta / dtheta_per_fz.
-// Fy = d_y / (1/k_phi + 1/ky) in both. Real-time safe: measure() and estimate() are
+// Fy = d_y / (1/k_phi + 1/ky) = k_phi s_lat V_lat in both. Real-time safe: measure() and estimate() are
 // noexcept, allocate nothing.
 #pragma once
 
 #include <cstdint>
+#include <optional>
 
 #include "telenano/core/math.hpp"
 #include "telenano/physics/cantilever.hpp"
@@ -33,13 +41,22 @@
 namespace telenano::slave {
 
 struct BridgeParameters {
-  double sensitivity = 34.4e-9;          // normal deflection per bridge volt [m/V], > 0 (paper Sec. 5)
-  double lateral_sensitivity = 34.4e-9;  // lateral deflection per volt [m/V], > 0
-  double electronic_noise = 0.3e-3;      // bridge + amplifier noise, RMS at the ADC [V], >= 0
-  double adc_range = 10.0;               // ADC full scale +-range [V], > 0
-  int adc_bits = 16;                     // ADC resolution [-], 1 .. 31
-  double temperature = 298.15;           // for the thermal deflection noise [K], >= 0 (0: off)
+  double sensitivity = 34.4e-9;  // normal deflection per bridge volt [m/V], > 0 (paper Sec. 5)
+  // Torsional tip displacement y_phi = H phi per volt [m/V], > 0; empty: the
+  // end-angle detector's value lateral_sensitivity_from_normal() (docs/slave.md).
+  std::optional<double> lateral_sensitivity;
+  double electronic_noise = 0.3e-3;  // bridge + amplifier noise, RMS at the ADC [V], >= 0
+  double adc_range = 10.0;           // ADC full scale +-range [V], > 0
+  int adc_bits = 16;                 // ADC resolution [-], 1 .. 31
+  double temperature = 298.15;       // for the thermal deflection noise [K], >= 0 (0: off)
 };
+
+// The lateral sensitivity [m/V] of a detector that reads the beam's end angle
+// with one gain per radian: the normal channel's s_n relates d_theta to the
+// end slope 3 d_theta / (2 l), the lateral one y_phi to the twist y_phi / H,
+// so s_lat = s_n * slope_per_deflection / twist_per_lateral_displacement =
+// s_n 3 H / (2 l) (docs/slave.md, "Lateral channel").
+double lateral_sensitivity_from_normal(double normal_sensitivity, const physics::Cantilever& cantilever) noexcept;
 
 enum class ForceEstimation : std::uint8_t {
   kSurfaceNormal = 0,  // Fx-Fz split along the contact normal (3-D feedback)
@@ -51,7 +68,7 @@ struct BridgeReading {
   double voltage = 0.0;             // normal bridge output after the ADC [V]
   double lateral_voltage = 0.0;     // lateral bridge output after the ADC [V]
   double deflection = 0.0;          // measured d_theta [m]
-  double lateral_deflection = 0.0;  // measured d_y [m]
+  double lateral_deflection = 0.0;  // measured d_y [m] (from the twist, y_phi / torsion_fraction)
   bool saturated = false;           // a channel hit the ADC's full scale
 };
 
@@ -62,11 +79,16 @@ class ForceSensor {
   ForceSensor(const BridgeParameters& params, const physics::Cantilever& cantilever);
 
   const BridgeParameters& parameters() const noexcept { return p_; }
-  // RMS thermal noise of the normal and lateral deflections [m].
+  // RMS thermal noise of d_theta and of y_phi [m]: sqrt(kB T / kz), sqrt(kB T / k_phi).
   double thermal_rms() const noexcept { return thermal_rms_; }
   double lateral_thermal_rms() const noexcept { return lateral_thermal_rms_; }
   // ADC step [V].
   double lsb() const noexcept { return lsb_; }
+  // The lateral sensitivity in use [m/V] and the estimated Fy per lateral
+  // volt, k_phi * s_lat [N/V] (the ADC step and the electronic noise in
+  // newtons are lsb() and electronic_noise times it).
+  double lateral_sensitivity() const noexcept { return lateral_sensitivity_; }
+  double lateral_force_per_volt() const noexcept { return lateral_sensitivity_ * k_phi_; }
 
   // One reading from the true deflections d_theta, d_y [m]. Real-time safe.
   BridgeReading measure(double deflection, double lateral_deflection, Rng& rng) const noexcept;
@@ -81,7 +103,7 @@ class ForceSensor {
   double quantise(double v, bool& saturated) const noexcept;
 
   BridgeParameters p_;
-  double dfx_, dfz_, lateral_compliance_;
+  double dfx_, dfz_, lateral_compliance_, torsion_fraction_, k_phi_, lateral_sensitivity_;
   double thermal_rms_, lateral_thermal_rms_;
   double lsb_;
 };
