@@ -19,6 +19,7 @@
 #include "loop_stats_json.hpp"
 #include "master_gui_session.hpp"
 #include "net_options.hpp"
+#include "rescan_update_json.hpp"
 #include "session_options.hpp"
 #include "stop_signal.hpp"
 #include "telenano/gui/gui_window.hpp"
@@ -80,7 +81,7 @@ gui::GuiWindowSummary run_window(const MasterOptions& o, net::MasterStation& sta
 // The rescans as the master saw them (docs/net.md, "Rescans").
 nlohmann::json rescans_json(const std::vector<net::MasterRescan>& rescans) {
   nlohmann::json list = nlohmann::json::array();
-  for (const net::MasterRescan& r : rescans)
+  for (const net::MasterRescan& r : rescans) {
     list.push_back({{"index", r.index},
                     {"reason", r.reason},
                     {"status", r.status},
@@ -89,16 +90,9 @@ nlohmann::json rescans_json(const std::vector<net::MasterRescan>& rescans) {
                     {"held_s", r.held_s},
                     {"t_start_s", r.t_start},
                     {"seconds", r.seconds},
-                    {"px", {r.xres, r.yres}},
-                    {"detected", r.update.detected},
-                    {"moved", r.update.moved},
-                    {"appeared", r.update.appeared},
-                    {"untracked_px", r.update.untracked},
-                    {"rods_found", r.update.rods_found},
-                    {"rods_moved", r.update.rods_moved},
-                    {"rods_vanished", r.update.rods_vanished},
-                    {"vanished", r.update.vanished},
-                    {"largest_move_m", r.update.largest_move}});
+                    {"px", {r.xres, r.yres}}});
+    list.back().update(rescan_update_json(r.update));
+  }
   return list;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "parse_values.hpp"
+#include "rescan_update_json.hpp"
 #include "telenano/runtime/session_rescans.hpp"
 
 namespace telenano::app {
@@ -69,16 +70,8 @@ inline void add_rescans_json(nlohmann::json& doc, const runtime::SessionRescans&
                     {"t_start_s", s.t_start},
                     {"seconds", s.seconds},
                     {"window_m", {s.window.x0, s.window.y0, s.window.width, s.window.height}},
-                    {"file", r.file_of(s.index)},
-                    {"detected", s.update.detected},
-                    {"moved", s.update.moved},
-                    {"appeared", s.update.appeared},
-                    {"untracked_px", s.update.untracked},
-                    {"rods_found", s.update.rods_found},
-                    {"rods_moved", s.update.rods_moved},
-                    {"rods_vanished", s.update.rods_vanished},
-                    {"vanished", s.update.vanished},
-                    {"largest_move_m", s.update.largest_move}});
+                    {"file", r.file_of(s.index)}});
+    list.back().update(rescan_update_json(s.update));
   }
   doc["rescans"] = list;
   // Each sphere of the world against the nearest the picture holds [m].

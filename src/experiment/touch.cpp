@@ -93,7 +93,6 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
   for (const TraceRow& row : r.trace) {
     const double fz = row.f_T_S.z();
     r.max_repulsive_N = std::max(r.max_repulsive_N, fz);
-    r.max_hand_force_N = std::max(r.max_hand_force_N, row.f_DM.norm());
     if (row.contact) ++r.contact_ticks;
     if (!seen_contact && !row.contact) r.min_force_before_contact_N = std::min(r.min_force_before_contact_N, fz);
     if (row.contact && !was && !seen_contact) r.jump_in_separation_m = prev_free_height;
@@ -104,6 +103,7 @@ TouchZResult run_touch_z(const ExperimentConfig& config, const std::filesystem::
     was = row.contact;
   }
   r.hand = hand_metrics(r.trace);
+  r.max_hand_force_N = r.hand.peak_N;
   if (!out.empty()) {
     write_outputs(r.trace,
                   with_hand({{"pull_off_N", r.pull_off_N},

@@ -28,6 +28,30 @@ bool inside(const ScanWindow& w, double x, double y) {
   return x >= w.x0 && x <= w.x0 + w.width && y >= w.y0 && y <= w.y0 + w.height;
 }
 
+// Cell or pixel v (from 0) of n, clamped to them (0 for NaN).
+std::size_t clamp_index(double v, std::size_t n) noexcept {
+  if (!(v > 0.0)) return 0;
+  return std::min(static_cast<std::size_t>(v), n - 1);
+}
+
+// A known object (its number in a list) and a found one, `distance` apart [m].
+struct Pair {
+  double distance;
+  std::size_t known, found;
+};
+
+// Every pair of `known` x `found` that `distance(k, i)` puts within reach
+// (finite), closest first.
+template <class Distance>
+std::vector<Pair> closest_pairs(std::size_t known, std::size_t found, Distance distance) {
+  std::vector<Pair> pairs;
+  for (std::size_t k = 0; k < known; ++k)
+    for (std::size_t i = 0; i < found; ++i)
+      if (const double d = distance(k, i); std::isfinite(d)) pairs.push_back({d, k, i});
+  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+  return pairs;
+}
+
 }  // namespace
 
 Picture::Picture(const surface::HeightMap& substrate, const objects::Scene& scene, double t0,
@@ -44,10 +68,6 @@ Picture::Picture(const surface::HeightMap& substrate, const objects::Scene& scen
 }
 
 std::pair<std::size_t, std::size_t> Picture::cell_of(double x, double y) const noexcept {
-  const auto clamp_index = [](double v, std::size_t n) {
-    if (!(v > 0.0)) return std::size_t{0};
-    return std::min(static_cast<std::size_t>(v), n - 1);
-  };
   const std::size_t col = clamp_index(x / substrate_.xreal * static_cast<double>(cells_x_), cells_x_);
   const std::size_t row = clamp_index((1.0 - y / substrate_.yreal) * static_cast<double>(cells_y_), cells_y_);
   return {row, col};
@@ -63,15 +83,9 @@ void Picture::mark_changed(double x0, double y0, double x1, double y1) {
 
 void Picture::refind_rods(const surface::HeightMap& image, const objects::Detection& d, const ScanWindow& w,
                           double pixel, const std::function<bool(double, double)>& followed, RescanUpdate& u) {
-  struct Long {
-    Vec3 a, b;  // the grain's axis ends in S, z 0 [m]
-    Vec3 mid;
-  };
-  std::vector<Long> longs;
-  for (const detail::LongGrain& g : detail::long_grains(image, d.mask_level, d.median, d.min_height, 2.0 * pixel)) {
-    const Vec3 mid = g.mid + Vec3(w.x0, w.y0, 0.0), half = 0.5 * g.axis * g.dir;
-    longs.push_back({mid - half, mid + half, mid});
-  }
+  // The long grains, moved into S.
+  std::vector<detail::LongGrain> longs = detail::long_grains(image, d.mask_level, d.median, d.min_height, 2.0 * pixel);
+  for (detail::LongGrain& g : longs) g.mid += Vec3(w.x0, w.y0, 0.0);
   // The known rods as units: a rigid rod, or a chain of joined segments
   // (the world's elastic rods, docs/objects.md), seen in the window.
   std::vector<objects::Rod>& rods = scene_.rods;
@@ -97,20 +111,11 @@ void Picture::refind_rods(const surface::HeightMap& image, const objects::Detect
   const auto reach = [&](const Unit& n) {
     return std::max(p_.match_radii * rods[n.first].radius, 0.5 * (n.end1 - n.end0).norm());
   };
-  struct Pair {
-    double distance;
-    std::size_t known, found;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t k = 0; k < known.size(); ++k) {
+  const std::vector<Pair> pairs = closest_pairs(known.size(), longs.size(), [&](std::size_t k, std::size_t i) {
     const Unit& n = units[known[k]];
-    const Vec3 mid = 0.5 * (n.end0 + n.end1);
-    for (std::size_t i = 0; i < longs.size(); ++i) {
-      const double dist = (longs[i].mid - mid).head<2>().norm();
-      if (dist <= reach(n)) pairs.push_back({dist, k, i});
-    }
-  }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+    const double dist = (longs[i].mid - 0.5 * (n.end0 + n.end1)).head<2>().norm();
+    return dist <= reach(n) ? dist : std::numeric_limits<double>::infinity();
+  });
   std::vector<bool> known_done(known.size(), false), taken(longs.size(), false);
   std::vector<objects::Rod> pieces;
   const double base = d.median;  // the window's substrate level: the rods rest on it
@@ -120,7 +125,8 @@ void Picture::refind_rods(const surface::HeightMap& image, const objects::Detect
     const Unit& n = units[known[pr.known]];
     const double radius = rods[n.first].radius;
     const Vec3 up(0.0, 0.0, base + radius);
-    Vec3 a = longs[pr.found].a + up, b = longs[pr.found].b + up;
+    const detail::LongGrain& g = longs[pr.found];
+    Vec3 a = g.mid - 0.5 * g.axis * g.dir + up, b = g.mid + 0.5 * g.axis * g.dir + up;
     // A grain nearly as long as the unit is all of it: it keeps its length
     // (a bend widens the grain, which shortens length - breadth).
     const double known_length = (n.end1 - n.end0).norm(), seen_length = (b - a).norm();
@@ -182,11 +188,8 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
   // Whether a line followed the surface at (x, y) of the window [m]: its nearest pixel's flag.
   const auto followed = [&](double x, double y) {
     if (tracked == nullptr) return true;
-    const auto index = [](double v, std::size_t n) {
-      return v > 0.0 ? std::min(static_cast<std::size_t>(v), n - 1) : std::size_t{0};
-    };
-    const std::size_t c = index(x / height.dx(), height.xres);
-    const std::size_t r = index((height.yreal - y) / height.dy(), height.yres);
+    const std::size_t c = clamp_index(x / height.dx(), height.xres);
+    const std::size_t r = clamp_index((height.yreal - y) / height.dy(), height.yres);
     return (*tracked)[r * height.xres + c] != 0;
   };
   // Where no line followed, the picture keeps what it had: the image holds
@@ -205,11 +208,8 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
   // The particles in the image, as stored (its heights are frame S's).
   objects::DetectOptions opt;
   opt.levelling = objects::DetectLevelling::kNone;
-  objects::Detection d = objects::detect_particles(image, opt, "rescan");
-  if (d.min_height < p_.min_height) {  // the noise's own cut is the higher one otherwise
-    opt.min_height = p_.min_height;
-    d = objects::detect_particles(image, opt, "rescan");
-  }
+  opt.min_height_floor = p_.min_height;  // the noise's own cut when higher
+  const objects::Detection d = objects::detect_particles(image, opt, "rescan");
   const surface::HeightMap filled = objects::fill_substrate(d);
   const objects::DetectedScene found = objects::detected_scene(d, filled, p_.material);
 
@@ -249,20 +249,13 @@ RescanUpdate Picture::apply_rescan(const surface::HeightMap& height, const ScanW
       kept.push_back(old);
     }
   }
-  struct Pair {
-    double distance;
-    std::size_t known, found;
-  };
-  std::vector<Pair> pairs;
-  for (std::size_t k = 0; k < known.size(); ++k) {
+  const std::vector<Pair> pairs = closest_pairs(known.size(), fresh.size(), [&](std::size_t k, std::size_t i) {
     const objects::Sphere& old = scene_.spheres[known[k]];
-    for (std::size_t i = 0; i < fresh.size(); ++i) {
-      const double dist = (fresh[i].centre_S - old.centre_S).head<2>().norm();
-      if (dist <= p_.match_radii * old.radius && std::abs(fresh[i].radius - old.radius) <= 0.5 * old.radius)
-        pairs.push_back({dist, k, i});
-    }
-  }
-  std::sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.distance < b.distance; });
+    const double dist = (fresh[i].centre_S - old.centre_S).head<2>().norm();
+    return dist <= p_.match_radii * old.radius && std::abs(fresh[i].radius - old.radius) <= 0.5 * old.radius
+               ? dist
+               : std::numeric_limits<double>::infinity();
+  });
   std::vector<bool> known_done(known.size(), false), matched(fresh.size(), false);
   for (const Pair& pr : pairs) {
     if (known_done[pr.known] || matched[pr.found]) continue;

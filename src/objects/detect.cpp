@@ -25,6 +25,8 @@ Detection detect_particles(surface::HeightMap map, const DetectOptions& o, std::
                                        map.title, map.z_unit));
   if (!(std::isfinite(o.min_height) && o.min_height >= 0.0))
     throw InvalidParameter("--min-height", o.min_height, "must be finite and > 0 [m]");
+  if (!(std::isfinite(o.min_height_floor) && o.min_height_floor >= 0.0))
+    throw InvalidParameter("min_height_floor", o.min_height_floor, "must be finite and >= 0 [m]");
   map.validate(where);
 
   Detection out;
@@ -33,7 +35,8 @@ Detection detect_particles(surface::HeightMap map, const DetectOptions& o, std::
   out.median = level.median;
   out.noise_sigma = level.sigma;
   const double top = map.z_range().second - level.median;
-  out.min_height = o.min_height > 0.0 ? o.min_height : std::max(kAutoMinHeightSigmas * level.sigma, 0.01 * top);
+  out.min_height = o.min_height > 0.0 ? o.min_height
+                                      : std::max({kAutoMinHeightSigmas * level.sigma, 0.01 * top, o.min_height_floor});
   if (!(out.min_height > 0.0)) {  // a constant scan: nothing stands out
     out.levelled = std::move(map);
     return out;

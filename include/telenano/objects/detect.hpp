@@ -60,7 +60,8 @@ inline constexpr std::size_t kMinGrainPixels = 4;
 
 struct DetectOptions {
   DetectLevelling levelling = DetectLevelling::kPlane;
-  double min_height = 0.0;  // grains lower than this are ignored [m]; 0: automatic
+  double min_height = 0.0;        // grains lower than this are ignored [m]; 0: automatic
+  double min_height_floor = 0.0;  // the automatic min height is at least this [m], >= 0
 };
 
 // One particle, frame S [m].
