@@ -27,6 +27,7 @@ ForceFilter parse_force_filter(const std::string& name, const std::string& text)
 void validate(const ForceEstimatorParams& p) {
   require_positive("force_filter.tracking_index", p.tracking_index);
   require_non_negative("force_filter.gate", p.gate);
+  require_non_negative("force_filter.free_lateral_tracking_index", p.free_lateral_tracking_index);
   if (p.mode != ForceFilter::kKalman) return;
   static constexpr const char* kAxes[3] = {"force_filter.measurement_noise.x", "force_filter.measurement_noise.y",
                                            "force_filter.measurement_noise.z"};
@@ -74,14 +75,19 @@ void steady_covariance(const AlphaBeta& g, double r, double t, double& pxx, doub
 }
 }  // namespace
 
+double ForceEstimator::tracking_index(const ForceEstimatorParams& p, int a) const noexcept {
+  return a < 2 && !in_contact_ && p.free_lateral_tracking_index > 0.0 ? p.free_lateral_tracking_index
+                                                                      : p.tracking_index;
+}
+
 void ForceEstimator::start_axis(const ForceEstimatorParams& p, int a, double z, double t) noexcept {
   // On the measurement, the rate unknown afresh (0), the covariance the steady
   // state's: the gains, and so the delay, are the settled filter's from this tick on.
   Axis& ax = axes_[static_cast<std::size_t>(a)];
   ax.x = z;
   ax.v = 0.0;
-  steady_covariance(steady_state_gains(p.tracking_index), p.measurement_noise[a] * p.measurement_noise[a], t, ax.pxx,
-                    ax.pxv, ax.pvv);
+  steady_covariance(steady_state_gains(tracking_index(p, a)), p.measurement_noise[a] * p.measurement_noise[a], t,
+                    ax.pxx, ax.pxv, ax.pvv);
 }
 
 const Vec3& ForceEstimator::update(const ForceEstimatorParams& p, const Vec3& z, bool in_contact, double dt,
@@ -94,11 +100,11 @@ const Vec3& ForceEstimator::update(const ForceEstimatorParams& p, const Vec3& z,
     return f_;
   }
   if (!initialized_) {
+    in_contact_ = in_contact;
     for (int a = 0; a < 3; ++a) start_axis(p, a, z[a], dt);
     f_ = z;
     age_ = 0.0;
     initialized_ = true;
-    in_contact_ = in_contact;
     return f_;
   }
   age_ += dt;
@@ -114,7 +120,7 @@ const Vec3& ForceEstimator::update(const ForceEstimatorParams& p, const Vec3& z,
     const double sigma_w = p.measurement_noise[a];
     const double r = sigma_w * sigma_w;
     // Predict: F = [1 t; 0 1], Q = sigma_a^2 [t^4/4 t^3/2; t^3/2 t^2], sigma_a = lambda sigma_w / t^2.
-    const double q = t > 0.0 ? p.tracking_index * sigma_w / (t * t) : 0.0;
+    const double q = t > 0.0 ? tracking_index(p, a) * sigma_w / (t * t) : 0.0;
     const double q2 = q * q;
     const double x = ax.x + t * ax.v;
     const double pxx = ax.pxx + 2.0 * t * ax.pxv + t * t * ax.pvv + q2 * t * t * t * t / 4.0;

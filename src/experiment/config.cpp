@@ -265,7 +265,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
   r.string("control", "force_filter", filter);
   s.force_filter = force_filter_of(filter, name);
   r.numbers("control", {{"force_filter_tracking_index", &s.force_filter_tracking_index},
-                        {"force_filter_gate", &s.force_filter_gate}});
+                        {"force_filter_gate", &s.force_filter_gate},
+                        {"force_filter_free_lateral_tracking_index", &s.force_filter_free_lateral_tracking_index}});
 
   r.number("loop", "rate_hz", s.session.rate_hz);
   r.number("loop", "max_substep", s.max_substep);

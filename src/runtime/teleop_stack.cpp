@@ -163,6 +163,7 @@ control::ForceEstimatorParams stack_force_filter(const StackConfig& config) {
   f.mode = config.force_filter;
   f.tracking_index = config.force_filter_tracking_index;
   f.gate = config.force_filter_gate;
+  f.free_lateral_tracking_index = config.force_filter_free_lateral_tracking_index;
   const physics::Cantilever cantilever(config.afm.cantilever);
   f.measurement_noise =
       sensed_force_noise(slave::ForceSensor(config.afm.sensor, cantilever, config.afm.cantilever_mode), cantilever,

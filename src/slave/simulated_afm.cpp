@@ -332,7 +332,10 @@ const SlaveStatus& SimulatedAfm::step(double dt) noexcept {
   ++reading_.sequence;
   reading_.p_ST = stage_state_.coarse + stage_.sensed_position(stage_state_);
   reading_.v_ST = stage_.sensed_velocity(stage_state_);
-  reading_.in_contact = tip_.output.md.attached;
+  // The tip touches the surface, or an object (the force filter's contact state).
+  reading_.in_contact =
+      tip_.output.md.attached ||
+      (world_ != nullptr && object_.geometry.object != objects::kNoObject && object_.contact.md.attached);
   return status_;
 }
 

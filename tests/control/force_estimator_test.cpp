@@ -57,17 +57,22 @@ TEST(ForceEstimator, KalatasGainsAreTheFiltersSteadyState) {
   EXPECT_NEAR(one.alpha, 0.75, 1e-15);
   EXPECT_NEAR(one.beta, 0.5, 1e-15);
   // The filter starts at the steady state: a small innovation after any
-  // number of quiet ticks moves the force by alpha and the rate by beta / T.
+  // number of quiet ticks moves the force by alpha and the rate by beta / T,
+  // with lambda_free's gains on x and y out of contact.
   const ForceEstimatorParams p = kalman();
   const AlphaBeta g = steady_state_gains(p.tracking_index);
-  for (int quiet : {1, 5, 200}) {
-    ForceEstimator e;
-    for (int k = 0; k < quiet; ++k) e.update(p, Vec3::Zero(), false, kTick, true);
-    const Vec3 kick = 0.5 * p.measurement_noise;
-    e.update(p, kick, false, kTick, true);
-    for (int a = 0; a < 3; ++a) {
-      EXPECT_NEAR(e.estimate()[a], g.alpha * kick[a], 1e-6 * kick[a]) << quiet << " axis " << a;
-      EXPECT_NEAR(e.rate()[a] * kTick, g.beta * kick[a], 1e-6 * kick[a]) << quiet << " axis " << a;
+  const AlphaBeta free = steady_state_gains(p.free_lateral_tracking_index);
+  for (bool contact : {true, false}) {
+    for (int quiet : {1, 5, 200}) {
+      ForceEstimator e;
+      for (int k = 0; k < quiet; ++k) e.update(p, Vec3::Zero(), contact, kTick, true);
+      const Vec3 kick = 0.5 * p.measurement_noise;
+      e.update(p, kick, contact, kTick, true);
+      for (int a = 0; a < 3; ++a) {
+        const AlphaBeta& ga = contact || a == 2 ? g : free;
+        EXPECT_NEAR(e.estimate()[a], ga.alpha * kick[a], 1e-6 * kick[a]) << quiet << " axis " << a;
+        EXPECT_NEAR(e.rate()[a] * kTick, ga.beta * kick[a], 1e-6 * kick[a]) << quiet << " axis " << a;
+      }
     }
   }
   EXPECT_NEAR(g.alpha, 0.6455, 1e-4);
@@ -179,6 +184,59 @@ TEST(ForceEstimator, WhiteNoiseShrinksByTheSteadyStateRatio) {
   EXPECT_LT(e.gate_resets(), 5u);  // 5 RMS: practically never on the sensor's own noise
 }
 
+// The variance ratio of the steady-state alpha-beta filter (Bar-Shalom et al., Sec. 6.5).
+double noise_ratio(double lambda) {
+  const AlphaBeta g = steady_state_gains(lambda);
+  return (2 * g.alpha * g.alpha + 2 * g.beta - 3 * g.alpha * g.beta) / (g.alpha * (4 - 2 * g.alpha - g.beta));
+}
+
+TEST(ForceEstimator, OutOfContactTheLateralNoiseStaysOffTheHand) {
+  // White noise on every axis: out of contact x and y shrink by the ratio of
+  // lambda_free, z (the long-range force's axis) by that of lambda; in contact
+  // all three by lambda's. free_lateral_tracking_index = 0 keeps lambda everywhere.
+  const ForceEstimatorParams p = kalman();
+  ForceEstimatorParams same = kalman();
+  same.free_lateral_tracking_index = 0.0;
+  const double lateral_free = noise_ratio(kDefaultFreeLateralTrackingIndex), usual = noise_ratio(p.tracking_index);
+  EXPECT_LT(lateral_free, 0.2 * usual);
+  struct Case {
+    const ForceEstimatorParams* params;
+    bool in_contact;
+    double lateral_ratio;
+  };
+  for (const Case& c : {Case{&p, false, lateral_free}, Case{&p, true, usual}, Case{&same, false, usual}}) {
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> n01;
+    ForceEstimator e;
+    const int n = 200000;
+    Vec3 in2 = Vec3::Zero(), out2 = Vec3::Zero();
+    for (int k = 0; k < n; ++k) {
+      const Vec3 z = c.params->measurement_noise.cwiseProduct(Vec3(n01(rng), n01(rng), n01(rng)));
+      const Vec3& f = e.update(*c.params, z, c.in_contact, kTick, true);
+      in2 += z.cwiseProduct(z);
+      out2 += f.cwiseProduct(f);
+    }
+    for (int a = 0; a < 2; ++a) EXPECT_NEAR(out2[a] / in2[a], c.lateral_ratio, 0.05 * c.lateral_ratio) << a;
+    EXPECT_NEAR(out2.z() / in2.z(), usual, 0.03 * usual);
+    EXPECT_LT(e.gate_resets(), 5u);
+  }
+}
+
+TEST(ForceEstimator, ALateralForceAtTheJumpInPassesInItsTick) {
+  // Out of contact the lateral axes filter hard; the contact that brings a
+  // friction force restarts them on the measurement, with the contact's gains.
+  const ForceEstimatorParams p = kalman(0.0);
+  ForceEstimator e;
+  for (int k = 0; k < 200; ++k) e.update(p, Vec3::Zero(), false, kTick, true);
+  const Vec3 friction(30e-9, -40e-9, -20e-9);  // [N]
+  EXPECT_EQ(e.update(p, friction, true, kTick, true), friction);
+  EXPECT_EQ(e.contact_resets(), 1u);
+  // Then a 10 nN lateral step below the (off) gate: the in-contact filter
+  // has 64.6 % of it in its tick (alpha), not lambda_free's 13 %.
+  const Vec3& f = e.update(p, friction + Vec3(10e-9, 0.0, 0.0), true, kTick, true);
+  EXPECT_NEAR(f.x() - friction.x(), steady_state_gains(p.tracking_index).alpha * 10e-9, 1e-12);
+}
+
 TEST(ForceEstimator, OffPassesTheSensedForceAndStaleSamplesAreHeld) {
   ForceEstimatorParams off;
   ForceEstimator e;
@@ -223,6 +281,9 @@ TEST(ForceEstimator, BadParametersAreRefusedByName) {
   p = kalman();
   p.gate = std::nan("");
   EXPECT_NE(message(p).find("force_filter.gate"), std::string::npos);
+  p = kalman();
+  p.free_lateral_tracking_index = -0.1;
+  EXPECT_NE(message(p).find("force_filter.free_lateral_tracking_index"), std::string::npos);
   // Off needs no noise model.
   ForceEstimatorParams off;
   EXPECT_EQ(message(off), "");

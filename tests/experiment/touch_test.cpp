@@ -175,8 +175,11 @@ TEST(TouchZ, TheForceFilterCutsTheHandsJitterAndKeepsThePullOff) {
       a.hand.jitter_N, b.hand.jitter_N, a.hand.free_rms_N, b.hand.free_rms_N, a.pull_off_N, a.fed_pull_off_N,
       b.fed_pull_off_N, a.predicted.pull_off_force);
   EXPECT_LT(a.hand.jitter_N, 0.9 * b.hand.jitter_N);
-  // Before contact the hand feels only the sensor's noise: the filter's share of it (sqrt(0.556)).
-  EXPECT_LT(a.hand.free_rms_N, 0.85 * b.hand.free_rms_N);
+  // Before contact the hand feels only the sensor's noise, almost all of it the
+  // lateral channel's: out of contact the filter passes sqrt(0.101) of that
+  // (docs/control.md, "Out of contact"), within the 0.01 N the hand may feel.
+  EXPECT_LT(a.hand.free_rms_N, 0.45 * b.hand.free_rms_N);
+  EXPECT_LT(a.hand.free_rms_N, 0.01);
   const double predicted = a.predicted.pull_off_force;
   for (double pull : {a.pull_off_N, a.fed_pull_off_N, b.pull_off_N, b.fed_pull_off_N})
     EXPECT_NEAR(pull, predicted, 0.02 * std::abs(predicted));

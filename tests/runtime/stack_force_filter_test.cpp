@@ -32,6 +32,7 @@ TEST(StackForceFilter, OnByDefaultWithTheSensorsNoise) {
   EXPECT_EQ(f.mode, control::ForceFilter::kKalman);
   EXPECT_EQ(f.tracking_index, control::kDefaultTrackingIndex);
   EXPECT_EQ(f.gate, control::kDefaultForceGate);
+  EXPECT_EQ(f.free_lateral_tracking_index, control::kDefaultFreeLateralTrackingIndex);
   // The instrument's own sensor gives the same figures.
   const Vec3 noise = sensed_force_noise(stack.afm().sensor(), stack.afm().cantilever(), 0.5 * c.session.rate_hz);
   EXPECT_EQ(f.measurement_noise, noise);
@@ -64,8 +65,10 @@ TEST(StackForceFilter, TheNoiseModelIsTheNoiseTheSlaveReads) {
     const double mean = sum[a] / n, sd = std::sqrt(sum2[a] / n - mean * mean);
     std::printf("axis %d: sensed SD %.4g N (model %.4g N), fed RMS %.4g N\n", a, sd, sigma[a], std::sqrt(fed2[a] / n));
     EXPECT_NEAR(sd, sigma[a], 0.15 * sigma[a]) << "axis " << a;
-    // What is fed back has the steady state's share of it, sqrt(0.556) = 0.75.
-    EXPECT_NEAR(std::sqrt(fed2[a] / n), 0.75 * sd, 0.1 * sd) << "axis " << a;
+    // What is fed back has the steady state's share of it: sqrt(0.556) = 0.75
+    // on z, and out of contact sqrt(0.101) = 0.32 on the lateral y (lambda_free).
+    const double share = a == 2 ? 0.75 : 0.32;
+    EXPECT_NEAR(std::sqrt(fed2[a] / n), share * sd, 0.1 * share * sd) << "axis " << a;
   }
 }
 

@@ -56,6 +56,9 @@ struct PushRun {
   double moved_after = 0;      // sphere travel after it [m]
   std::uint64_t slips = 0;
   std::size_t allocations = 0;
+  // Steps the tip touched the sphere, those of them the reading's contact
+  // flag missed, and the steps the flag was set.
+  int object_contact_steps = 0, flag_missed_steps = 0, flag_steps = 0;
   // Over the second half of the run: the fraction of steps the friction on
   // the tip was at its limit mu_t f_n, its mean magnitude and mean z part
   // [N], and the mean tip-sphere normal force [N].
@@ -90,6 +93,10 @@ PushRun run_push(double kinetic_fraction, bool with_objects) {
       const SimulatedAfmTruth t = afm.truth();
       r.fx.push_back(t.tip->f_T_S.x());
       r.x.push_back(world.object(0).end0_S.x());
+      const bool touching = with_objects && t.object_contact->contact.md.attached;
+      r.object_contact_steps += touching ? 1 : 0;
+      r.flag_missed_steps += touching && !afm.reading().in_contact ? 1 : 0;
+      r.flag_steps += afm.reading().in_contact ? 1 : 0;
       if (with_objects && i >= steps / 2) {
         const ObjectTipContact& c = *t.object_contact;
         r.at_limit_fraction += c.friction_S.norm() >= 0.97 * 0.3 * c.contact.normal_force ? 1.0 : 0.0;
@@ -150,6 +157,15 @@ TEST(SimulatedAfmObjects, TipForceIncludesTheObject) {
       *std::max_element(with.fx.begin(), with.fx.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
   EXPECT_GT(std::abs(peak_with), 0.5 * with.predicted);
   for (const double f : without.fx) ASSERT_EQ(f, 0.0);
+}
+
+// The reading's contact flag (the force filter's contact state) is set while
+// the tip touches the sphere, 2 nm above the flat; without the sphere never.
+TEST(SimulatedAfmObjects, TheContactFlagCoversTheObject) {
+  const PushRun with = run_push(1.0, true), without = run_push(1.0, false);
+  EXPECT_GT(with.object_contact_steps, 100000);
+  EXPECT_EQ(with.flag_missed_steps, 0);
+  EXPECT_EQ(without.flag_steps, 0);
 }
 
 // Static > kinetic with the cantilever's stiffness: the sphere sticks and

@@ -47,6 +47,11 @@ ForceFilter parse_force_filter(const std::string& name, const std::string& text)
 
 inline constexpr double kDefaultTrackingIndex = 0.55;  // lambda [-] (see above)
 inline constexpr double kDefaultForceGate = 5.0;       // innovation gate [RMS]
+// lambda of the lateral axes (x, y of S) out of contact [-]: with neither the
+// surface nor an object touched, no friction or contact force acts sideways,
+// only the long-range force's slope component, which changes over the
+// approach (~0.1 s), so the sensor's noise need not pass (docs/control.md).
+inline constexpr double kDefaultFreeLateralTrackingIndex = 0.01;
 
 struct ForceEstimatorParams {
   ForceFilter mode = ForceFilter::kOff;
@@ -55,11 +60,14 @@ struct ForceEstimatorParams {
   Vec3 measurement_noise = Vec3::Zero();
   double tracking_index = kDefaultTrackingIndex;  // lambda = sigma_a T^2 / sigma_w [-], > 0
   double gate = kDefaultForceGate;                // re-initialise past this many RMS of the innovation; 0: never
-  bool reset_on_contact_change = true;            // re-initialise when the contact flag changes
+  // lambda of x and y out of contact [-], > 0; 0: tracking_index there too.
+  double free_lateral_tracking_index = kDefaultFreeLateralTrackingIndex;
+  bool reset_on_contact_change = true;  // re-initialise when the contact flag changes
 };
 
 // Throws InvalidParameter ("force_filter.measurement_noise.x", ...,
-// "force_filter.tracking_index", "force_filter.gate").
+// "force_filter.tracking_index", "force_filter.gate",
+// "force_filter.free_lateral_tracking_index").
 void validate(const ForceEstimatorParams& params);
 
 // The steady-state gains of the filter: the alpha-beta filter
@@ -103,6 +111,8 @@ class ForceEstimator {
     double pxx = 0.0, pxv = 0.0, pvv = 0.0;  // covariance [N^2, N^2/s, N^2/s^2]
   };
   void start_axis(const ForceEstimatorParams& params, int axis, double z, double dt) noexcept;
+  // The tracking index of `axis` in the present contact state.
+  double tracking_index(const ForceEstimatorParams& params, int axis) const noexcept;
 
   std::array<Axis, 3> axes_{};
   Vec3 f_ = Vec3::Zero();

@@ -16,7 +16,9 @@
 //   [master]     device, spec, profile, depth, approach_time, hold_time,
 //                retract_time, width, period, cycles
 //   [control]    architecture ("position-force" | "position-position"),
-//                alpha_p, alpha_f, passivity, local_damping
+//                alpha_p, alpha_f, passivity, local_damping, force_filter ("kalman" | "off"),
+//                force_filter_tracking_index, force_filter_gate,
+//                force_filter_free_lateral_tracking_index
 //   [loop]       rate_hz, max_substep, seed
 //   [touch_xy]   height, offset, travel, period
 //   [objects]    tip_material, substrate_material, gravity, rolling_distance_per_radius,

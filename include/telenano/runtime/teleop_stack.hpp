@@ -84,7 +84,9 @@ struct StackConfig {
   control::ForceFilter force_filter = control::ForceFilter::kKalman;
   double force_filter_tracking_index = control::kDefaultTrackingIndex;  // lambda [-], > 0
   double force_filter_gate = control::kDefaultForceGate;  // re-initialise past this many RMS [-]; 0: never
-  double local_damping = 0.0;                             // [N s/m]
+  // lambda of the lateral axes out of contact [-]; 0: force_filter_tracking_index there too.
+  double force_filter_free_lateral_tracking_index = control::kDefaultFreeLateralTrackingIndex;
+  double local_damping = 0.0;  // [N s/m]
   bool require_deadman = true;
   // Virtual fixtures at the start (docs/control.md; the session changes them
   // with Session::set_fixtures). Keep-out regions around objects are sized

@@ -75,7 +75,7 @@ struct SlaveReading {
   double deflection = 0.0;          // measured d_theta [m]
   double lateral_deflection = 0.0;  // measured d_y [m]
   Vec3 f_T_S = Vec3::Zero();        // estimated force on the tip in S [N] (> 0 z repulsive)
-  bool in_contact = false;          // contact state
+  bool in_contact = false;          // the tip touches the surface or an object
 };
 
 // Where and how deep the tip indents the sample, for the deformation display
