@@ -20,6 +20,7 @@ build_pkgs=(
   libtomlplusplus-dev        # experiment configs (configs/paper.toml)
   libplplot-dev plplot-driver-cairo   # experiment plots (force.png)
   cyclonedds-dev cyclonedds-tools     # master and slave stations over DDS (idlc is in -tools)
+  libssl-dev                 # DDS Security: the keystore is made and checked with libcrypto
 )
 test_pkgs=(
   libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs

@@ -12,6 +12,9 @@
 // listener in the same child process (no station, no loops), which is what
 // Cyclone DDS and the loopback cost by themselves.
 // Goals on this machine: p50 <= 100 us, p99 <= 250 us, 0 lost in 10,000.
+// With --security DIR both stations run with DDS Security (the keystore's
+// enclaves master and slave) and the same bench runs first without it, in
+// the same invocation: "baseline_insecure" (goal: secure p50 <= 1.5 x it).
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -64,6 +67,15 @@ void run_bench_net(const BenchNetOptions& o) {
   p.domain = to_domain_params(o.net, !o.no_realtime);
   p.link = to_link_params(o.net);
   p.network_priority = o.no_realtime ? 0 : kNetworkThreadPriority;
+  const bool secure = !p.domain.security_dir.empty();
+  net::LinkBenchResult insecure;
+  if (secure) {
+    net::LinkBenchParams ip = p;
+    ip.domain.security_dir.clear();
+    ip.domain.ns += "_insecure";
+    ip.baseline = false;
+    insecure = net::run_link_bench(ip);
+  }
   const net::LinkBenchResult r = net::run_link_bench(p);
 
   nlohmann::json doc{{"rtt_us", us3(r.rtt)},
@@ -80,6 +92,14 @@ void run_bench_net(const BenchNetOptions& o) {
                      {"missed", r.missed},
                      {"station", r.have_station ? station_json(r.station) : nlohmann::json()}};
   if (!o.no_baseline) doc["baseline_bare_echo"] = {{"rtt_us", us3(r.baseline_rtt)}, {"lost", r.baseline_lost}};
+  doc["security"] = secure;
+  if (secure) {
+    doc["baseline_insecure"] = {{"rtt_us", us3(insecure.rtt)},
+                                {"lost", insecure.lost},
+                                {"sent", insecure.link.sent},
+                                {"send_delay_us", us3(insecure.send_delay)}};
+    doc["rtt_p50_over_insecure"] = insecure.rtt.p50 > 0.0 ? r.rtt.p50 / insecure.rtt.p50 : 0.0;
+  }
   if (o.json) {
     print_json(doc);
     return;
@@ -96,6 +116,14 @@ void run_bench_net(const BenchNetOptions& o) {
                              doc["baseline_bare_echo"]["rtt_us"]["p50"].get<double>(),
                              doc["baseline_bare_echo"]["rtt_us"]["p99"].get<double>(),
                              doc["baseline_bare_echo"]["rtt_us"]["max"].get<double>(), r.baseline_lost);
+  if (secure)
+    std::cout << fmt::format(
+        "baseline, the same without DDS Security: p50 {:7.1f}  p99 {:7.1f}  max {:8.1f} us, {} "
+        "lost; secure p50 is {:.2f} x it\n",
+        doc["baseline_insecure"]["rtt_us"]["p50"].get<double>(),
+        doc["baseline_insecure"]["rtt_us"]["p99"].get<double>(),
+        doc["baseline_insecure"]["rtt_us"]["max"].get<double>(), insecure.lost,
+        doc["rtt_p50_over_insecure"].get<double>());
 }
 
 const RegisterBench kBenchNet("net", [](CLI::App& parent) {
@@ -107,6 +135,7 @@ const RegisterBench kBenchNet("net", [](CLI::App& parent) {
   cmd->add_flag("--no-baseline", o->no_baseline, "Skip the bare DDS echo baseline");
   cmd->add_flag("--no-realtime", o->no_realtime, "Do not ask for SCHED_FIFO");
   add_net_options(*cmd, o->net);
+  add_security_options(*cmd, o->net, "master");
   cmd->callback([o] { run_bench_net(*o); });
 });
 

@@ -132,6 +132,7 @@ void run_master(const MasterOptions& o) {
 
   install_stop_signals();
   net::Domain domain(to_domain_params(o.net, !o.no_realtime));
+  std::cerr << security_line(domain);
   net::MasterStation station(domain, p);
   const net::StationConfigMessage& sc = station.station();
   const std::string where = fmt::format("domain {} namespace \"{}\"", o.net.domain, o.net.ns);
@@ -240,6 +241,7 @@ const RegisterCommand kMaster("master", [](CLI::App& parent) {
   add_window_options(*cmd, o->window, " (with --gui)");
   add_rescan_options(*cmd, o->rescan);
   add_net_options(*cmd, o->net);
+  add_security_options(*cmd, o->net, "master");
   cmd->callback([o] { run_master(*o); });
 });
 

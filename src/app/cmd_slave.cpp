@@ -56,7 +56,14 @@ void run_slave(const SlaveOptions& o) {
   check_run_seconds(o.seconds);
   check_interval("--log-interval", o.log_interval, "no log");
   net::SlaveStationParams p;
-  if (!o.config.empty()) p.stack = experiment::load_config(o.config).stack;
+  net::DomainParams dp = to_domain_params(o.net, !o.no_realtime);
+  if (!o.config.empty()) {
+    const experiment::ExperimentConfig c = experiment::load_config(o.config);
+    p.stack = c.stack;
+    // [security] dir and enclave, unless --security names another keystore.
+    if (dp.security_dir.empty()) dp.security_dir = c.security.dir;
+    if (o.net.security.empty() && !c.security.enclave.empty()) dp.enclave = c.security.enclave;
+  }
   p.stack.surface = o.surface;
   if (!o.objects.empty()) p.stack.objects_file = o.objects;
   if (o.config.empty() || o.channel_opt->count() > 0) p.stack.channel = o.channel;
@@ -70,7 +77,8 @@ void run_slave(const SlaveOptions& o) {
   p.link = to_link_params(o.net);
 
   install_stop_signals();
-  net::Domain domain(to_domain_params(o.net, !o.no_realtime));
+  net::Domain domain(dp);
+  std::cerr << security_line(domain);
   net::SlaveStation station(domain, p);
   const net::StationConfigMessage& cfg = station.config();
   std::cerr << fmt::format(
@@ -155,7 +163,7 @@ const RegisterCommand kSlave("slave", [](CLI::App& parent) {
   cmd->add_flag("--no-ros-mirrors", o->no_ros_mirrors, "Do not publish tip_position and tip_wrench");
   cmd->add_option("--log-interval", o->log_interval, "Link statistics on stderr every this long [s] (0: none)")
       ->capture_default_str();
-  add_json_net_and_run(*cmd, o, run_slave);
+  add_json_net_and_run(*cmd, o, run_slave, "slave");
 });
 
 }  // namespace

@@ -70,6 +70,7 @@ void run_watch(const WatchOptions& o) {
   check_interval("--interval", o.interval, "summary only");
   install_stop_signals();
   net::Domain domain(to_domain_params(o.net));
+  std::cerr << security_line(domain);
   net::Watcher watcher(domain, to_link_params(o.net));
   const auto t0 = std::chrono::steady_clock::now();
   const auto end = t0 + std::chrono::duration<double>(o.seconds);
@@ -121,7 +122,7 @@ const RegisterCommand kWatch("watch", [](CLI::App& parent) {
   cmd->add_option("--seconds", o->seconds, "Stop after this long [s] (0: until SIGINT/SIGTERM)")->capture_default_str();
   cmd->add_option("--interval", o->interval, "A status line on stderr every this long [s] (0: none)")
       ->capture_default_str();
-  add_json_net_and_run(*cmd, o, run_watch);
+  add_json_net_and_run(*cmd, o, run_watch, "watch");
 });
 
 }  // namespace

@@ -26,7 +26,18 @@ struct NetOptions {
   std::vector<std::string> interfaces;
   std::vector<std::string> peers;
   double link_timeout = 20e-3;
+  std::string security;  // --security: a keystore or an enclave ("": no DDS Security)
+  std::string enclave;   // --enclave: the keystore's enclave (default: the command's role)
 };
+
+// --security and --enclave; `role` names the default enclave (master, slave, watch).
+inline void add_security_options(CLI::App& cmd, NetOptions& o, const char* role) {
+  cmd.add_option("--security", o.security,
+                 "DDS Security: a keystore made by `telenano keys` (or one enclave folder): authenticated, "
+                 "access-controlled and encrypted (docs/net.md, \"Security\")");
+  o.enclave = role;
+  cmd.add_option("--enclave", o.enclave, "The keystore's enclave to use (enclaves/<name>)")->capture_default_str();
+}
 
 inline void add_net_options(CLI::App& cmd, NetOptions& o, bool with_link = true) {
   cmd.add_option("--domain", o.domain, "DDS domain id (ROS_DOMAIN_ID), 0 .. 232")->capture_default_str();
@@ -43,9 +54,10 @@ inline void add_net_options(CLI::App& cmd, NetOptions& o, bool with_link = true)
 // The networked commands' --json, their network options and their run: the
 // end of each one's registration.
 template <class Options>
-void add_json_net_and_run(CLI::App& cmd, std::shared_ptr<Options> o, void (*run)(const Options&)) {
+void add_json_net_and_run(CLI::App& cmd, std::shared_ptr<Options> o, void (*run)(const Options&), const char* role) {
   cmd.add_flag("--json", o->json, "Print a JSON summary");
   add_net_options(cmd, o->net);
+  add_security_options(cmd, o->net, role);
   cmd.callback([o, run] { run(*o); });
 }
 
@@ -93,7 +105,21 @@ inline net::DomainParams to_domain_params(const NetOptions& o, bool realtime = f
   p.ns = o.ns;
   p.interfaces = o.interfaces;
   p.peers = o.peers;
+  p.security_dir = o.security;
+  p.enclave = o.enclave;
   return p;
+}
+
+// The networked commands' first lines on stderr: whether DDS Security is on
+// (and as whom), or the warning for a network without it.
+inline std::string security_line(const net::Domain& d) {
+  if (d.secure())
+    return fmt::format(
+        "DDS Security on: {} as {} (role {}, valid to {}); participants without an identity and permissions "
+        "of this keystore's CA are refused\n",
+        d.params().security_dir, d.enclave().subject, d.enclave().role, d.enclave().not_after);
+  const std::string w = net::insecure_network_warning(d.params());
+  return w.empty() ? std::string() : w + "\n";
 }
 
 inline net::LinkParams to_link_params(const NetOptions& o) {

@@ -333,6 +333,8 @@ ExperimentConfig parse_config(const std::string& text, const std::string& name, 
 
   r.integer("render", "width", c.render.width);
   r.integer("render", "height", c.render.height);
+  r.string("security", "dir", c.security.dir);
+  r.string("security", "enclave", c.security.enclave);
   r.check_all_used();
   return c;
 }

@@ -76,6 +76,8 @@ void validate(const DomainParams& p) {
     if (!is_ipv4(a)) throw InvalidParameter("interface", a, "must be the IPv4 address of a local interface");
   for (const auto& a : p.peers)
     if (!is_host(a)) throw InvalidParameter("peer", a, "must be an IPv4 address or a host name");
+  if (!p.security_dir.empty() && p.domain_id > 230)
+    throw InvalidParameter("domain_id", static_cast<double>(p.domain_id), "must be in [0, 230] with DDS Security");
   if (p.thread_priority < 0 || p.thread_priority > 99)
     throw InvalidParameter("thread_priority", static_cast<double>(p.thread_priority), "must be in [0, 99]");
 }
@@ -110,6 +112,20 @@ std::string cyclone_config(const DomainParams& p) {
       interfaces, peers, threads);
 }
 
+std::string insecure_network_warning(const DomainParams& p) {
+  if (!p.security_dir.empty()) return "";
+  for (const auto& a : p.interfaces)
+    if (a.rfind("127.", 0) != 0)
+      return fmt::format(
+          "warning: DDS on interface {} without --security: anyone who can reach this network can join domain {} "
+          "and command the station or read the session (make keys with `telenano keys`, docs/net.md \"Security\")",
+          a, p.domain_id);
+  if (config_source(p) == "environment")
+    return "warning: DDS configured by CYCLONEDDS_URI without --security: if it reaches a network, anyone there can "
+           "command the station or read the session";
+  return "";
+}
+
 std::string config_source(const DomainParams& p) {
   return p.use_environment && p.interfaces.empty() && p.peers.empty() && environment_config_set() ? "environment"
                                                                                                   : "telenano";
@@ -126,6 +142,15 @@ Domain::Domain(const DomainParams& params) : params_(params) {
   validate(params_);
   if (params_.thread_priority > 0 && !realtime_permitted(params_.thread_priority)) params_.thread_priority = 0;
   topics_ = topic_names(params_.ns);
+  // The enclave is checked before any DDS entity exists: a bad one fails
+  // here, naming its file, and nothing has been sent.
+  dds_qos_t* qos = nullptr;
+  if (!params_.security_dir.empty()) {
+    const EnclaveFiles files = enclave_files(params_.security_dir, params_.enclave);
+    enclave_ = check_enclave(files);
+    qos = dds_create_qos();
+    for (const auto& [name, value] : security_properties(files)) dds_qset_prop(qos, name.c_str(), value.c_str());
+  }
   const bool from_env = config_source(params_) == "environment";
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
@@ -138,12 +163,16 @@ Domain::Domain(const DomainParams& params) : params_(params) {
     }
     it = r.domains.emplace(params_.domain_id, e).first;
   }
-  const dds_entity_t p = dds_create_participant(params_.domain_id, nullptr, nullptr);
+  const dds_entity_t p = dds_create_participant(params_.domain_id, qos, nullptr);
+  if (qos != nullptr) dds_delete_qos(qos);
   if (p < 0) {
     if (it->second.users == 0) {
       if (it->second.domain > 0) dds_delete(it->second.domain);
       r.domains.erase(it);
     }
+    if (!params_.security_dir.empty())
+      throw Error(fmt::format("dds: dds_create_participant with DDS Security (enclave {}) failed: {}",
+                              params_.security_dir, dds_strretcode(p)));
     dds_check(p, "dds_create_participant");
   }
   participant_ = p;

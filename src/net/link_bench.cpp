@@ -46,8 +46,14 @@ bool wait_matched(const std::function<bool()>& matched, double seconds) {
   return false;
 }
 
-DomainParams baseline_domain(const LinkBenchParams& p) {
-  DomainParams bp = p.domain;
+// The station's side: its own enclave of the same keystore.
+DomainParams station_domain(const LinkBenchParams& p) {
+  DomainParams sp = p.domain;
+  if (!sp.security_dir.empty()) sp.enclave = p.station_enclave;
+  return sp;
+}
+
+DomainParams baseline_domain(DomainParams bp) {
   bp.ns += "_baseline";
   return bp;
 }
@@ -88,14 +94,14 @@ void child_echo(const DomainParams& dp) {
   (void)prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive the bench
   ChildReport report;
   try {
-    if (p.baseline) child_echo(baseline_domain(p));
+    if (p.baseline) child_echo(baseline_domain(station_domain(p)));
     SlaveStationParams sp;
     sp.stack.surface = "synthetic:tips,xres=128,yres=128";
     sp.stack.session.rate_hz = p.rate_hz;
     sp.stack.session.realtime = p.realtime;
     sp.stack.session.duration = static_cast<double>(p.count) / p.rate_hz + 60.0;  // a cap: the master stops it
     sp.link = p.link;
-    Domain domain(p.domain);
+    Domain domain(station_domain(p));
     SlaveStation station(domain, sp);
     station.start();
     station.wait();
@@ -123,7 +129,7 @@ void child_echo(const DomainParams& dp) {
 // --- the parent --------------------------------------------------------------
 
 void run_baseline(const LinkBenchParams& p, LinkBenchResult& result) {
-  Domain domain(baseline_domain(p));
+  Domain domain(baseline_domain(p.domain));
   Writer<CommandMessage> out(domain);
   Writer<RequestMessage> stop(domain);
   runtime::DurationHistogram rtt;

@@ -125,8 +125,15 @@ struct RenderParams {
   std::size_t height = 600;  // [px]
 };
 
+// [security] of a station's configuration: DDS Security (telenano/net/security.hpp).
+struct SecurityConfig {
+  std::string dir;      // a keystore made by `telenano keys` or an enclave ("": none)
+  std::string enclave;  // the keystore's enclave ("": the command's role)
+};
+
 struct ExperimentConfig {
   runtime::StackConfig stack;  // surface, device, controller, instrument, loop
+  SecurityConfig security;
   TouchXyParams touch_xy;
   PushParticleParams push_particle;
   PushRodParams push_rod;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "telenano/net/security.hpp"
+
 namespace telenano::net {
 
 struct DomainParams {
@@ -25,6 +27,9 @@ struct DomainParams {
   bool use_environment = true;          // a set CYCLONEDDS_URI wins when interfaces and peers are empty
   int thread_priority = 0;              // SCHED_FIFO priority of DDS's receive and delivery threads,
                                         // 0 .. 99 (0: normal scheduling; dropped when not permitted)
+  std::string security_dir;             // DDS Security: a keystore or an enclave (security.hpp);
+                                        // empty: none, as before
+  std::string enclave;                  // the keystore's enclave to use (enclaves/<enclave>)
 };
 
 // Validates the parameters (InvalidParameter naming "domain_id", "namespace",
@@ -42,6 +47,11 @@ std::string cyclone_config(const DomainParams& params);
 // Which configuration a Domain with `params` uses: "environment" (the user's
 // CYCLONEDDS_URI) or "telenano" (cyclone_config).
 std::string config_source(const DomainParams& params);
+
+// The warning a station on a network without DDS Security deserves (an
+// interface off the loopback, 127.0.0.0/8, or the user's own
+// CYCLONEDDS_URI), "" when there is none.
+std::string insecure_network_warning(const DomainParams& params);
 
 // Topic names of one namespace (ROS 2 convention: "rt/" + the ROS name).
 struct TopicNames {
@@ -65,8 +75,11 @@ TopicNames topic_names(const std::string& ns);
 class Domain {
  public:
   // Creates the domain (with cyclone_config, unless the environment's
-  // configuration applies) and a participant. Throws InvalidParameter for
-  // bad params, Error when DDS refuses (the message names the call and DDS's reason).
+  // configuration applies) and a participant; with security_dir, checks the
+  // enclave first (check_enclave: nothing is sent from a bad one) and runs
+  // the participant with it. Throws InvalidParameter for bad params,
+  // FileError or FormatError naming a bad enclave file, Error when DDS
+  // refuses (the message names the call and DDS's reason).
   explicit Domain(const DomainParams& params);
   ~Domain();
   Domain(const Domain&) = delete;
@@ -77,11 +90,15 @@ class Domain {
   const TopicNames& topics() const noexcept { return topics_; }
   // The participant's DDS entity handle (dds_entity_t), for the channels.
   std::int32_t participant() const noexcept { return participant_; }
+  // Whether the participant runs with DDS Security, and the enclave's identity.
+  bool secure() const noexcept { return !params_.security_dir.empty(); }
+  const EnclaveSummary& enclave() const noexcept { return enclave_; }
 
  private:
   DomainParams params_;
   TopicNames topics_;
   std::int32_t participant_ = 0;
+  EnclaveSummary enclave_;
 };
 
 }  // namespace telenano::net

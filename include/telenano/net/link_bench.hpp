@@ -25,8 +25,10 @@ struct LinkBenchParams {
   std::uint64_t count = 10000;  // commands to exchange, in [100, 1e7]
   double rate_hz = 1000.0;      // [Hz], in [100, 20000]
   bool baseline = true;
-  bool realtime = true;  // SCHED_FIFO for both stations' loops
-  DomainParams domain;   // both processes' (the DDS thread priority included)
+  bool realtime = true;                   // SCHED_FIFO for both stations' loops
+  DomainParams domain;                    // both processes' (the DDS thread priority included); with
+                                          // security_dir, the master's enclave is domain.enclave
+  std::string station_enclave = "slave";  // the station's enclave, with security_dir
   LinkParams link;
   int network_priority = 0;  // the master's network thread under SCHED_FIFO (0: normal scheduling)
 };
