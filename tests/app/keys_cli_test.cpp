@@ -1,0 +1,107 @@
+// `telenano keys` through the real executable, and the stations' --security
+// and [security] dir: the keystore made in three commands, each enclave
+// listed as usable, and a bad keystore refused naming its file before the
+// station joins anything.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "run_cli.hpp"
+
+namespace {
+
+using telenano::test::CliResult;
+using telenano::test::run_cli;
+using telenano::test::temp_path;
+
+std::vector<std::string> keys_net(const std::string& name) {
+  return {"--domain",    std::to_string(100 + ::getpid() % 120),
+          "--namespace", "keys" + std::to_string(::getpid()) + "_" + name,
+          "--interface", "127.0.0.1",
+          "--peer",      "127.0.0.1"};
+}
+
+std::vector<std::string> cat(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+TEST(KeysCli, ThreeCommandsMakeAKeystoreWhoseEnclavesAreListedUsableAndABadOneIsRefusedNamingItsFile) {
+  const auto dir = temp_path("cli_keys");
+  std::filesystem::remove_all(dir);
+  CliResult r = run_cli(TELENANO_EXE, {"keys", "create-ca", dir.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli(TELENANO_EXE, {"keys", "add", dir.string(), "--role", "slave", "--name", "slave"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli(TELENANO_EXE, {"keys", "add", dir.string(), "--role", "master", "--name", "master"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("CN=master"), std::string::npos) << r.out;
+  r = run_cli(TELENANO_EXE, {"keys", "create-ca", dir.string()});
+  EXPECT_EQ(r.exit_code, 2) << "a second CA over the first";
+
+  r = run_cli(TELENANO_EXE, {"keys", "list", dir.string(), "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["name"], "master");
+  EXPECT_EQ(j[0]["role"], "master");
+  EXPECT_EQ(j[1]["role"], "slave");
+  for (const auto& e : j) EXPECT_TRUE(e["usable"].get<bool>()) << e.dump();
+  struct stat st {};
+  ASSERT_EQ(::stat((dir / "enclaves" / "master" / "key.pem").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+
+  // A station says it is secure, and as whom.
+  r = run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime", "--seconds",
+                                 "0.2", "--log-interval", "0", "--security", dir.string()},
+                                keys_net("secure")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("DDS Security on"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("CN=slave"), std::string::npos) << r.err;
+
+  // A readable key: refused, naming it, before the station is made.
+  const auto key = dir / "enclaves" / "slave" / "key.pem";
+  ::chmod(key.c_str(), 0644);
+  r = run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime", "--seconds",
+                                 "0.2", "--security", dir.string()},
+                                keys_net("badkey")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(key.string()), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("mode 0644"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("slave station on DDS"), std::string::npos) << "the station started: " << r.err;
+  r = run_cli(TELENANO_EXE, {"keys", "list", dir.string()});
+  EXPECT_NE(r.out.find("NOT USABLE"), std::string::npos) << r.out;
+
+  // [security] dir of the station's configuration, a missing enclave named.
+  const auto cfg = temp_path("secure_station.toml");
+  std::ofstream(cfg) << "[security]\ndir = \"" << dir.string() << "\"\nenclave = \"nobody\"\n";
+  r = run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime", "--seconds",
+                                 "0.2", "--config", cfg.string()},
+                                keys_net("config")));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((dir / "enclaves" / "nobody").string()), std::string::npos) << r.err;
+  std::filesystem::remove(cfg);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(KeysCli, AStationOnTheLoopbackWithoutSecurityIsNotWarnedAndABadRoleIsRefused) {
+  // The warning is for interfaces off the loopback (net::insecure_network_warning,
+  // tested in the net suite): a station here must not cry wolf.
+  CliResult r = run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime",
+                                           "--seconds", "0.2", "--log-interval", "0"},
+                                          keys_net("nowarn")));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("without --security"), std::string::npos) << r.err;
+  r = run_cli(TELENANO_EXE, {"keys", "add", temp_path("no_keystore").string(), "--role", "admin"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("role"), std::string::npos) << r.err;
+}
+
+}  // namespace
