@@ -93,9 +93,15 @@ const StationConfigMessage& RemoteSlave::connect(double timeout) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
-  throw Error(fmt::format("net: no slave station answered on DDS domain {} namespace \"{}\" within {} s ({})",
+  // A secure station refuses a master without the lab's keys in silence:
+  // say so when this master has none, or when a secure one heard nothing.
+  const char* hint = domain_.secure()
+                         ? "; with --security: is the station's enclave from the same keystore's CA?"
+                         : "; a station run with --security answers only a master with its keystore's keys";
+  throw Error(fmt::format("net: no slave station answered on DDS domain {} namespace \"{}\" within {} s ({}{})",
                           domain_.params().domain_id, domain_.params().ns, timeout,
-                          have_config ? "its configuration came, no state" : "not even its configuration"));
+                          have_config ? "its configuration came, no state" : "not even its configuration",
+                          have_config ? "" : hint));
 }
 
 void RemoteSlave::command(const control::StageCommand& cmd) noexcept {
