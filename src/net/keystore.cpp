@@ -281,8 +281,9 @@ std::vector<EnclaveInfo> list_enclaves(const fs::path& keystore) {
     if (!entry.is_directory()) continue;
     EnclaveInfo info;
     info.name = entry.path().filename().string();
-    const EnclaveFiles f = enclave_files(entry.path().string(), "");
     try {
+      // (a folder without cert.pem is named as the keystore's enclave, so its problem names that file)
+      const EnclaveFiles f = enclave_files(keystore.string(), info.name);
       const ossl::Cert c = ossl::load_cert(f.certificate);
       info.subject = ossl::subject_of(c.get());
       info.not_before = ossl::iso_time(X509_get0_notBefore(c.get()));
