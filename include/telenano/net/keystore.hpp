@@ -71,9 +71,10 @@ std::string sign_document(const std::filesystem::path& keystore, const std::stri
 
 // The governance telenano uses on every domain Cyclone's security takes
 // (0 .. 230): only authenticated participants with permissions join;
-// discovery and liveliness encrypted; every topic's data and metadata
-// (its submessages: data, heartbeats, acknowledgements) encrypted and
-// authenticated (AES-GCM), read and write access controlled. Whole RTPS
+// discovery and liveliness encrypted; every topic's data encrypted and
+// authenticated (AES-GCM) and its submessages (data, heartbeats,
+// acknowledgements) signed (AES-GMAC: the payload is not encrypted twice),
+// read and write access controlled. Whole RTPS
 // messages are not protected on top (Cyclone 0.10 does not parse
 // rtps_protection_kind SIGN; docs/net.md, "Security").
 std::string governance_xml();
