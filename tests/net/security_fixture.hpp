@@ -4,6 +4,7 @@
 // keystore (another CA) with a master of its own.
 #pragma once
 
+#include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <string>
@@ -22,6 +23,11 @@ struct TestKeys {
 inline const TestKeys& test_keys() {
   static const TestKeys keys = [] {
     TestKeys k{temp_path("lab_keys"), temp_path("foreign_keys")};
+    // Removed when the test process ends (its forked children leave with _exit).
+    std::atexit([] {
+      std::filesystem::remove_all(temp_path("lab_keys"));
+      std::filesystem::remove_all(temp_path("foreign_keys"));
+    });
     for (const auto& dir : {k.lab, k.foreign}) {
       std::filesystem::remove_all(dir);
       create_keystore(dir);

@@ -163,6 +163,8 @@ TEST(Security, ABadEnclaveIsRefusedNamingItsFileBeforeAnyParticipantExists) {
   EXPECT_NE(error_of([&] { Domain dd(p); }).find("no such enclave"), std::string::npos);
   p.enclave = "../master";
   EXPECT_NE(error_of([&] { Domain dd(p); }).find("enclave"), std::string::npos);
+  for (const char* c : {"missing", "mode", "malformed", "tampered", "garbled", "foreignid", "otherperms"})
+    fs::remove_all(test::temp_path(c));
 }
 
 TEST(Security, AStationOnANetworkWithoutSecurityIsWarnedAbout) {
