@@ -1,5 +1,5 @@
-# libFuzzer targets, one per reader, one for scene files, one for session recordings, one for --fixture specs
-# and one for experiment configurations
+# libFuzzer targets, one per reader, one for scene files, one for session recordings, one for --fixture specs,
+# one for experiment configurations and one for the DDS Security documents' XML
 # (built with -DTELENANO_FUZZ=ON and
 # CMAKE_CXX_COMPILER=clang++; the options add fuzzer-no-link + ASan/UBSan to
 # everything, each fuzz executable links the libFuzzer main). make_corpus
@@ -21,7 +21,10 @@ target_link_options(fuzz_config PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_fixture fixture_fuzz.cpp)
 target_link_libraries(fuzz_fixture PRIVATE telenano::control telenano_options)
 target_link_options(fuzz_fixture PRIVATE -fsanitize=fuzzer)
+add_executable(fuzz_permissions permissions_fuzz.cpp)
+target_link_libraries(fuzz_permissions PRIVATE telenano::net telenano_options)
+target_link_options(fuzz_permissions PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_make_corpus make_corpus.cpp)
 target_include_directories(fuzz_make_corpus PRIVATE ${PROJECT_SOURCE_DIR}/tests/surface)
-target_link_libraries(fuzz_make_corpus PRIVATE telenano::surface telenano::objects telenano::runtime telenano_options
+target_link_libraries(fuzz_make_corpus PRIVATE telenano::surface telenano::objects telenano::runtime telenano::net telenano_options
                                                fmt::fmt)

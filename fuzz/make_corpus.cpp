@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "fixtures.hpp"
+#include "telenano/net/keystore.hpp"
 #include "telenano/objects/scene_file.hpp"
 #include "telenano/runtime/recorder.hpp"
 #include "telenano/surface/file_bytes.hpp"
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::filesystem::path dir = argv[1];
-  for (const char* r : {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "scene", "recording", "fixture"})
+  for (const char* r :
+       {"gwy", "gsf", "nanoscope", "sxm", "ascii", "png", "scene", "recording", "fixture", "permissions"})
     std::filesystem::create_directories(dir / r);
   const surface::HeightMap maps[] = {surface::make_tips({.xres = 8, .yres = 6}),
                                      surface::make_rough({.xres = 5, .yres = 7, .seed = 2}),
@@ -81,6 +83,11 @@ int main(int argc, char** argv) {
                                            "keep-out=1e-06,2e-06,5e-08\nkeep-out=1e-06,2e-06,1e-08,5e-08,b=0.1\n"
                                            "keep-out=object:0,margin=3e-09\nmax-force=0.8\n"));
   surface::write_file_bytes(dir / "fixture" / "seed_1.txt", test::to_bytes("force=5e-08,bandwidth=10\n"));
+  // The DDS Security documents telenano keys writes (before signing).
+  surface::write_file_bytes(dir / "permissions" / "seed_0.xml", test::to_bytes(net::governance_xml()));
+  surface::write_file_bytes(
+      dir / "permissions" / "seed_1.xml",
+      test::to_bytes(net::permissions_xml(net::Role::kMaster, "CN=master", net::valid_for_days(365.0))));
   std::cout << "seed corpus written to " << dir.string() << "\n";
   return 0;
 }

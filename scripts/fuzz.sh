@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each reader's
-# (and the scene and session files', the --fixture specs' and the experiment configurations') fuzzer for a
+# (and the scene and session files', the --fixture specs', the experiment configurations' and the DDS
+# Security documents') fuzzer for a
 # bounded time on a seed corpus made by our own writers (and the shipped configs/*.toml).
 # Usage: bash scripts/fuzz.sh [SECONDS_PER_READER]   (default 20)
 set -euo pipefail
@@ -8,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DTELENANO_FUZZ=ON -DTELENANO_BUILD_TESTS=OFF \
   -DTELENANO_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
-readers=(gwy gsf nanoscope sxm ascii png scene recording fixture config)
+readers=(gwy gsf nanoscope sxm ascii png scene recording fixture config permissions)
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_make_corpus "${readers[@]/#/fuzz_}"
 rm -rf build-fuzz/corpus build-fuzz/work
 build-fuzz/fuzz/fuzz_make_corpus build-fuzz/corpus

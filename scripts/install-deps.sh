@@ -21,6 +21,7 @@ build_pkgs=(
   libplplot-dev plplot-driver-cairo   # experiment plots (force.png)
   cyclonedds-dev cyclonedds-tools     # master and slave stations over DDS (idlc is in -tools)
   libssl-dev                 # DDS Security: the keystore is made and checked with libcrypto
+  libxml2-dev                # ... and its governance and permissions documents read as XML
 )
 test_pkgs=(
   libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs

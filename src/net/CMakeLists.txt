@@ -18,6 +18,7 @@ set_target_properties(telenano_net_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # ships them beside libddsc, off the library path); the keystore is made and
 # checked with OpenSSL's libcrypto (libssl-dev).
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+find_package(LibXml2 REQUIRED)  # the documents' XML (libxml2-dev)
 get_target_property(_ddsc_lib CycloneDDS::ddsc LOCATION)
 get_filename_component(_ddsc_dir "${_ddsc_lib}" DIRECTORY)
 find_path(TELENANO_DDS_SECURITY_DIR libdds_security_auth.so
@@ -28,5 +29,5 @@ endif()
 
 telenano_add_module(NAME net DEPS telenano::core telenano::runtime telenano::slave telenano::control telenano::objects
                     telenano::master CycloneDDS::ddsc
-                    PRIVATE_DEPS telenano_net_msgs fmt::fmt OpenSSL::Crypto)
+                    PRIVATE_DEPS telenano_net_msgs fmt::fmt OpenSSL::Crypto LibXml2::LibXml2)
 target_compile_definitions(telenano_net PRIVATE TELENANO_DDS_SECURITY_DIR="${TELENANO_DDS_SECURITY_DIR}")

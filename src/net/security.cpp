@@ -24,162 +24,12 @@ bool enclave_name_ok(const std::string& s) {
   });
 }
 
-bool name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_' || c == ':'; }
-bool name_char(char c) { return name_start(c) || std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.'; }
-
-// A small XML well-formedness scanner (the documents are plain: elements,
-// attributes, text, comments, the declaration).
-class XmlScan {
- public:
-  explicit XmlScan(const std::string& t) : t_(t) {}
-
-  bool run(std::string& why) {
-    bool root_seen = false;
-    while (i_ < t_.size()) {
-      if (t_[i_] != '<') {
-        if (!text(stack_.empty(), why)) return false;
-        continue;
-      }
-      if (starts("<?")) {
-        if (!skip_to("?>", "an unclosed <? ... ?>", why)) return false;
-      } else if (starts("<!--")) {
-        if (!skip_to("-->", "an unclosed comment", why)) return false;
-      } else if (starts("<![CDATA[")) {
-        if (stack_.empty()) return fail("CDATA outside the root element", why);
-        if (!skip_to("]]>", "an unclosed CDATA section", why)) return false;
-      } else if (starts("<!")) {
-        if (!skip_to(">", "an unclosed declaration", why)) return false;
-      } else if (starts("</")) {
-        if (!end_tag(why)) return false;
-      } else {
-        if (stack_.empty() && root_seen) return fail("a second root element", why);
-        root_seen = true;
-        if (!start_tag(why)) return false;
-      }
-    }
-    if (!stack_.empty()) return fail(fmt::format("<{}> is never closed", stack_.back()), why);
-    if (!root_seen) return fail("no root element", why);
-    return true;
-  }
-
- private:
-  bool fail(const std::string& what, std::string& why) const {
-    why = fmt::format("line {}: {}", line_, what);
-    return false;
-  }
-  bool starts(const char* s) const { return t_.compare(i_, std::char_traits<char>::length(s), s) == 0; }
-  void advance(std::size_t n) {
-    for (std::size_t k = 0; k < n && i_ < t_.size(); ++k, ++i_)
-      if (t_[i_] == '\n') ++line_;
-  }
-  bool skip_to(const char* end, const char* what, std::string& why) {
-    const std::size_t at = t_.find(end, i_);
-    if (at == std::string::npos) return fail(what, why);
-    advance(at - i_ + std::char_traits<char>::length(end));
-    return true;
-  }
-  void skip_space() {
-    while (i_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[i_]))) advance(1);
-  }
-  std::string name() {
-    const std::size_t from = i_;
-    if (i_ < t_.size() && name_start(t_[i_]))
-      while (i_ < t_.size() && name_char(t_[i_])) ++i_;
-    return t_.substr(from, i_ - from);
-  }
-  bool entity(std::string& why) {
-    const std::size_t semi = t_.find(';', i_);
-    if (semi == std::string::npos || semi - i_ > 10) return fail("a bare '&' (write &amp;)", why);
-    const std::string e = t_.substr(i_ + 1, semi - i_ - 1);
-    const bool ok = e == "amp" || e == "lt" || e == "gt" || e == "quot" || e == "apos" || (e.size() > 1 && e[0] == '#');
-    if (!ok) return fail("an unknown entity &" + e + ";", why);
-    advance(semi - i_ + 1);
-    return true;
-  }
-  bool text(bool outside, std::string& why) {
-    while (i_ < t_.size() && t_[i_] != '<') {
-      if (outside && !std::isspace(static_cast<unsigned char>(t_[i_])))
-        return fail("text outside the root element", why);
-      if (t_[i_] == '&') {
-        if (!entity(why)) return false;
-        continue;
-      }
-      advance(1);
-    }
-    return true;
-  }
-  bool start_tag(std::string& why) {
-    advance(1);
-    const std::string tag = name();
-    if (tag.empty()) return fail("a '<' that starts no element", why);
-    for (;;) {
-      skip_space();
-      if (i_ >= t_.size()) return fail(fmt::format("<{} is never closed with '>'", tag), why);
-      if (starts("/>")) {
-        advance(2);
-        return true;
-      }
-      if (t_[i_] == '>') {
-        advance(1);
-        stack_.push_back(tag);
-        return true;
-      }
-      const std::string attr = name();
-      if (attr.empty()) return fail(fmt::format("a stray '{}' in <{}>", t_[i_], tag), why);
-      skip_space();
-      if (i_ >= t_.size() || t_[i_] != '=')
-        return fail(fmt::format("attribute {} of <{}> has no value", attr, tag), why);
-      advance(1);
-      skip_space();
-      if (i_ >= t_.size() || (t_[i_] != '"' && t_[i_] != '\''))
-        return fail(fmt::format("attribute {} of <{}> is not quoted", attr, tag), why);
-      const char quote = t_[i_];
-      advance(1);
-      while (i_ < t_.size() && t_[i_] != quote) {
-        if (t_[i_] == '<') return fail(fmt::format("a '<' in attribute {} of <{}>", attr, tag), why);
-        if (t_[i_] == '&') {
-          if (!entity(why)) return false;
-          continue;
-        }
-        advance(1);
-      }
-      if (i_ >= t_.size()) return fail(fmt::format("attribute {} of <{}> is never closed", attr, tag), why);
-      advance(1);
-    }
-  }
-  bool end_tag(std::string& why) {
-    advance(2);
-    const std::string tag = name();
-    skip_space();
-    if (i_ >= t_.size() || t_[i_] != '>') return fail(fmt::format("</{} is never closed with '>'", tag), why);
-    advance(1);
-    if (stack_.empty()) return fail(fmt::format("</{}> closes nothing", tag), why);
-    if (stack_.back() != tag) return fail(fmt::format("</{}> closes <{}>", tag, stack_.back()), why);
-    stack_.pop_back();
-    return true;
-  }
-
-  const std::string& t_;
-  std::size_t i_ = 0;
-  int line_ = 1;
-  std::vector<std::string> stack_;
-};
-
 void require_file(const fs::path& file) {
   struct stat st {};
   if (::stat(file.c_str(), &st) != 0)
     throw FileError(file.string(), "missing (every enclave file is needed: make the enclave with `telenano keys add`)");
   if (!S_ISREG(st.st_mode)) throw FileError(file.string(), "not a regular file");
   if (::access(file.c_str(), R_OK) != 0) throw FileError(file.string(), "not readable by this user");
-}
-
-// The text between <tag> and </tag>, "" when absent.
-std::string element_text(const std::string& xml, const std::string& tag) {
-  const std::string open = "<" + tag + ">";
-  const std::size_t a = xml.find(open);
-  if (a == std::string::npos) return "";
-  const std::size_t b = xml.find("</" + tag + ">", a);
-  return b == std::string::npos ? "" : xml.substr(a + open.size(), b - a - open.size());
 }
 
 // The signed content of an S/MIME document, verified against `ca`.
@@ -208,14 +58,6 @@ std::string checked_document(const fs::path& file, X509* ca, const fs::path& ca_
 }
 
 }  // namespace
-
-bool xml_well_formed(const std::string& text, std::string& why) { return XmlScan(text).run(why); }
-
-std::string permissions_role(const std::string& xml) {
-  for (const char* r : {"master", "slave", "watch"})
-    if (xml.find(fmt::format("<grant name=\"telenano_{}\">", r)) != std::string::npos) return r;
-  return "";
-}
 
 EnclaveFiles enclave_files(const std::string& dir, const std::string& enclave) {
   fs::path d(dir);
@@ -276,7 +118,7 @@ EnclaveSummary check_enclave(const EnclaveFiles& f) {
   const std::string perms = checked_document(f.permissions, perm_ca.get(), f.permissions_ca);
   s.role = permissions_role(perms);
   if (s.role.empty()) throw FormatError(f.permissions.string(), "permissions", "grants no telenano role");
-  const std::string granted = element_text(perms, "subject_name");
+  const std::string granted = permissions_subject(perms);
   if (granted != s.subject)
     throw FormatError(
         f.permissions.string(), "permissions",

@@ -92,14 +92,24 @@ TEST(Security, AWellFormedDocumentPassesTheXmlCheckAndAMalformedOneIsNamedByLine
   EXPECT_TRUE(xml_well_formed(governance_xml(), why)) << why;
   EXPECT_TRUE(xml_well_formed(permissions_xml(Role::kWatch, "CN=w", valid_for_days(1.0)), why)) << why;
   EXPECT_FALSE(xml_well_formed("<dds>\n<a>\n</b></dds>", why));
-  EXPECT_EQ(why, "line 3: </b> closes <a>");
+  EXPECT_EQ(why.rfind("line 3: ", 0), 0u) << why;
+  EXPECT_NE(why.find("mismatch"), std::string::npos) << why;
   EXPECT_FALSE(xml_well_formed("<dds><a x=1/></dds>", why));
-  EXPECT_NE(why.find("not quoted"), std::string::npos) << why;
+  EXPECT_NE(why.find("AttValue"), std::string::npos) << why;  // libxml2: "AttValue: \" or ' expected"
   EXPECT_FALSE(xml_well_formed("<dds>&nbsp;</dds>", why));
-  EXPECT_NE(why.find("unknown entity"), std::string::npos) << why;
+  EXPECT_NE(why.find("nbsp"), std::string::npos) << why;
   EXPECT_FALSE(xml_well_formed("<dds><permissions>", why));
-  EXPECT_NE(why.find("never closed"), std::string::npos) << why;
+  EXPECT_NE(why.find("end"), std::string::npos) << why;
   EXPECT_FALSE(xml_well_formed("", why));
+  // An external entity is neither fetched nor substituted.
+  const std::string xxe =
+      "<?xml version=\"1.0\"?>\n<!DOCTYPE d [<!ENTITY e SYSTEM \"file:///etc/passwd\">]>\n"
+      "<dds><permissions><grant name=\"telenano_master\"><subject_name>&e;</subject_name>"
+      "</grant></permissions></dds>";
+  EXPECT_EQ(permissions_role(xxe), "master");
+  EXPECT_EQ(permissions_subject(xxe).find("root"), std::string::npos);
+  EXPECT_EQ(permissions_subject(permissions_xml(Role::kWatch, "CN=w", valid_for_days(1.0))), "CN=w");
+  EXPECT_EQ(permissions_role("<dds"), "");
 }
 
 TEST(Security, ABadEnclaveIsRefusedNamingItsFileBeforeAnyParticipantExists) {
@@ -127,7 +137,7 @@ TEST(Security, ABadEnclaveIsRefusedNamingItsFileBeforeAnyParticipantExists) {
 
   d = copy_enclave("master", "malformed");
   sec_write(d / "permissions.p7s", sign_document(test::test_keys().lab, "<dds>\n<permissions>\n</dds>\n"));
-  expect_has(refused(d), (d / "permissions.p7s").string(), "malformed: line 3: </dds> closes <permissions>");
+  expect_has(refused(d), (d / "permissions.p7s").string(), "malformed: line 3: Opening and ending tag mismatch");
 
   d = copy_enclave("master", "tampered");
   std::string text = sec_read(d / "permissions.p7s");

@@ -59,13 +59,15 @@ std::vector<std::pair<std::string, std::string>> security_properties(const Encla
 // Error when a plugin is not there.
 std::filesystem::path security_plugin_dir();
 
-// Whether `text` is well-formed XML (elements nested and closed, attributes
-// quoted, comments and declarations closed); else false with the line and
-// the reason in `why`.
+// Whether `text` is well-formed XML (libxml2, without network, DTDs or
+// entity substitution); else false with libxml2's line and reason in `why`.
 bool xml_well_formed(const std::string& text, std::string& why);
 
-// The role a telenano permissions document grants (its grant's name,
-// "telenano_<role>"): "master", "slave", "watch", or "" for none.
+// The role a telenano permissions document grants (its first grant named
+// "telenano_<role>"): "master", "slave", "watch", or "" for none or for a
+// document that is not XML.
 std::string permissions_role(const std::string& xml);
+// The subject_name its grant is for ("" when absent or not XML).
+std::string permissions_subject(const std::string& xml);
 
 }  // namespace telenano::net
