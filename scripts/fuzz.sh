@@ -7,7 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
-CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DTELENANO_FUZZ=ON -DTELENANO_BUILD_TESTS=OFF \
+CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DTELENANO_FUZZ=ON -DTELENANO_BUILD_TESTS=OFF \
   -DTELENANO_BUILD_BENCH=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
 readers=(gwy gsf nanoscope sxm ascii png scene recording fixture config permissions)
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_make_corpus "${readers[@]/#/fuzz_}"
