@@ -8,6 +8,16 @@ option(TELENANO_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitiz
 option(TELENANO_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 option(TELENANO_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(TELENANO_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# The Python API (python/, pybind11). Off in the sanitizer and fuzz trees: an
+# instrumented module cannot load into Debian's uninstrumented interpreter
+# (docs/python.md, "Sanitizers").
+if(TELENANO_SANITIZE OR TELENANO_FUZZ)
+  set(_telenano_python_default OFF)
+else()
+  set(_telenano_python_default ON)
+endif()
+option(TELENANO_PYTHON "Build the Python API (python/, needs pybind11-dev, python3-dev, python3-numpy)"
+       ${_telenano_python_default})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -35,6 +45,10 @@ if(TELENANO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(TELENANO_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(TELENANO_BUILD_BENCH)

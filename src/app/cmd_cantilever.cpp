@@ -11,7 +11,7 @@
 #include "telenano/core/constants.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/physics/cantilever.hpp"
-#include "telenano/slave/force_sensor.hpp"
+#include "telenano/slave/cantilever_report.hpp"
 
 namespace telenano::app {
 namespace {
@@ -20,7 +20,7 @@ struct CantileverOptions {
   double length = 0, width = 0, thickness = 0, tip_height = 0, tilt_deg = 0, poisson = 0.27;
   std::optional<double> kz, youngs, yield, density;
   double temperature = kRoomTemperature;
-  double sensitivity = 34.4e-9;  // normal bridge sensitivity [m/V] (paper Sec. 5)
+  double sensitivity = slave::kPaperNormalSensitivity;  // normal bridge sensitivity [m/V]
   bool json = false;
 };
 
@@ -59,27 +59,10 @@ void run(const CantileverOptions& o) {
     if (e.parameter() == "--tilt-deg") throw InvalidParameter("--tilt-deg", o.tilt_deg, "must lie in [0, 90) deg");
     throw;
   }
-  nlohmann::json j;
-  j["kz"] = c->kz();
-  j["S"] = c->S();
-  j["kxz"] = c->kxz();
-  j["k_phi"] = c->k_phi();
-  j["ky"] = c->ky();
-  j["kx"] = c->kx();
-  j["dtheta_per_fx"] = c->dtheta_per_fx();
-  j["dtheta_per_fz"] = c->dtheta_per_fz();
-  j["torsion_design_ratio"] = c->torsion_design_ratio();
-  j["thermal_noise"] = c->thermal_noise(o.temperature);
-  // The lateral channel (docs/slave.md, "Lateral channel"): the tip-referred
-  // torsional stiffness, the twist's share of d_y and the end-angle sensitivity.
-  j["k_lateral_N_per_m"] = c->k_phi();
-  j["torsion_fraction"] = c->torsion_fraction();
-  j["lateral_sensitivity_m_per_V"] = slave::lateral_sensitivity_from_normal(o.sensitivity, *c);
-  if (o.youngs && o.yield) {
-    j["fz_max"] = *c->max_normal_force();
-    j["dtheta_max"] = *c->max_deflection();
-  }
-  if (auto f0 = c->resonance_frequency()) j["resonance_frequency"] = *f0;
+  // The sensitivity's check names the flag; the temperature's is above.
+  if (!std::isfinite(o.sensitivity) || o.sensitivity <= 0.0)
+    throw InvalidParameter("--sensitivity", o.sensitivity, "must be > 0");
+  const nlohmann::json j = slave::cantilever_report(*c, o.temperature, o.sensitivity);
   if (o.json) {
     print_json(j);
     return;

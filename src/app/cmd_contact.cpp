@@ -12,6 +12,7 @@
 #include "flag_names.hpp"
 #include "force_curve_csv.hpp"
 #include "telenano/core/error.hpp"
+#include "telenano/physics/contact_report.hpp"
 #include "telenano/physics/force_curve.hpp"
 #include "telenano/physics/maugis_dugdale.hpp"
 
@@ -52,9 +53,7 @@ void run_nondimensional(const MdOptions& o) {
     if (state.clamped_inputs) throw InvalidParameter("--delta", *o.delta, "is beyond the model's range");
     j = {{"P", p.P}, {"A", p.A}, {"state", p.attached ? "attached" : "free"}};
   } else {
-    const auto& c = md->points();
-    j = {{"P_c", c.P_c},     {"A_c", c.A_c},           {"delta_off", c.delta_off},
-         {"P_off", c.P_off}, {"delta_in", c.delta_in}, {"P_in", c.P_in}};
+    j = physics::md_points_report(md->points());
   }
   if (o.json) {
     print_json(j);
@@ -95,16 +94,7 @@ void run_dimensional(const MdOptions& o) {
                    {"sigma0", "--sigma0"},
                    {"lambda", "--radius (gives lambda)"}},
                   [&] { model.emplace(params); });
-  nlohmann::json j = {{"lambda", model->lambda()},
-                      {"reduced_modulus", model->reduced_modulus()},
-                      {"sigma0", model->sigma0()},
-                      {"h0", model->h0()},
-                      {"pull_off_force", model->pull_off_force()},
-                      {"jump_in_separation", model->jump_in_separation()},
-                      {"jump_off_separation", model->jump_off_separation()},
-                      {"force_unit", model->units().force},
-                      {"radius_unit", model->units().radius},
-                      {"displacement_unit", model->units().displacement}};
+  nlohmann::json j = physics::md_report(*model);
   if (o.sweep) {
     if (o.out.empty()) throw InvalidParameter("--out", "", "--sweep needs --out FILE.csv");
     std::vector<physics::ForceCurveSample> curve;
@@ -112,13 +102,8 @@ void run_dimensional(const MdOptions& o) {
                     [&] { curve = physics::approach_retract(*model, o.from, o.to, o.points); });
     write_force_curve_csv(o.out, curve);
     const auto s = physics::summarize(curve);
-    j["curve"] = {{"file", o.out},
-                  {"samples", curve.size()},
-                  {"pull_off_force", s.pull_off_force},
-                  {"max_repulsive_force", s.max_repulsive_force},
-                  {"jump_in_separation", s.jump_in_separation},
-                  {"jump_off_separation", s.jump_off_separation},
-                  {"hysteresis_energy", s.hysteresis_energy}};
+    j["curve"] = physics::curve_report(s, curve.size());
+    j["curve"]["file"] = o.out;
   }
   if (o.json) {
     print_json(j);

@@ -87,23 +87,47 @@ std::string material_name(std::uint16_t i) {
 
 }  // namespace
 
+const std::vector<SampleColumn>& sample_columns() {
+  static const std::vector<SampleColumn> columns = [] {
+    std::vector<SampleColumn> c{{"t", "s", false}, {"tick", "", true}};
+    for (const auto& v : kVectors)
+      for (const char* axis : {"_x", "_y", "_z"}) c.push_back({std::string(v.name) + axis, v.unit, false});
+    for (const auto& sc : kScalars) c.push_back({sc.name, sc.unit, false});
+    for (const auto& i : kIntegers) c.push_back({i.name, "", true});
+    return c;
+  }();
+  return columns;
+}
+
+void sample_values(const LoopSample& s, std::span<double> row) noexcept {
+  std::size_t k = 0;
+  row[k++] = s.t;
+  row[k++] = static_cast<double>(s.tick);
+  for (const auto& v : kVectors)
+    for (double x : v.get(s)) row[k++] = x;
+  for (const auto& sc : kScalars) row[k++] = sc.get(s);
+  for (const auto& i : kIntegers) row[k++] = static_cast<double>(i.get(s));
+}
+
 std::filesystem::path export_csv(const Recording& rec, const std::filesystem::path& out) {
   std::ofstream f(out);
   if (!f) throw FileError(out.string(), "cannot create CSV file");
-  f << "t,tick";
-  for (const auto& v : kVectors) f << ',' << v.name << "_x," << v.name << "_y," << v.name << "_z";
-  for (const auto& s : kScalars) f << ',' << s.name;
-  for (const auto& i : kIntegers) f << ',' << i.name;
+  const std::vector<SampleColumn>& columns = sample_columns();
+  for (std::size_t k = 0; k < columns.size(); ++k) f << (k == 0 ? "" : ",") << columns[k].name;
   f << '\n';
   std::string line;
+  std::vector<double> row(columns.size());
   for (const LoopSample& s : rec.samples) {
-    line = fmt::format("{:.17g},{}", s.t, s.tick);
-    for (const auto& v : kVectors) {
-      const Triple& x = v.get(s);
-      line += fmt::format(",{:.17g},{:.17g},{:.17g}", x[0], x[1], x[2]);
+    sample_values(s, row);
+    line.clear();
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+      if (k > 0) line += ',';
+      // tick counts beyond 2^53 ticks (285 years at 1 kHz) are not exact.
+      if (columns[k].integer)
+        line += fmt::format("{}", static_cast<std::uint64_t>(row[k]));
+      else
+        line += fmt::format("{:.17g}", row[k]);
     }
-    for (const auto& sc : kScalars) line += fmt::format(",{:.17g}", sc.get(s));
-    for (const auto& i : kIntegers) line += fmt::format(",{}", i.get(s));
     line += '\n';
     f << line;
   }

@@ -3,6 +3,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "telenano/core/math.hpp"
@@ -30,6 +32,15 @@ struct TraceRow {
 
 // Advances the stack's session by one tick and returns the row. Not real-time (reads the truth).
 TraceRow step_and_trace(runtime::TeleopStack& stack);
+
+// The columns of trace.csv in file order (the Python API's trace keys are
+// the same): t_s, master_x_m .. contact, fed_fx_N, fed_fy_N, fed_fz_N and,
+// `with_object`, object_x_m, object_y_m, tip_fx_N, tip_fy_N, tip_fz_N.
+const std::vector<std::string>& trace_columns(bool with_object = false);
+
+// Row `r` as one value per trace_columns(with_object) entry (contact 0 or 1);
+// `row` must hold that many. Real-time safe.
+void trace_values(const TraceRow& r, bool with_object, std::span<double> row) noexcept;
 
 // Writes the rows with a header line, full precision: t_s .. contact, then
 // the fed-back force fed_fx_N, fed_fy_N, fed_fz_N; `with_object` adds

@@ -18,10 +18,29 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "telenano/runtime/recorder_reader.hpp"
 
 namespace telenano::runtime {
+
+// One column of the samples CSV: its header name, unit ("" for a count or
+// bit mask) and whether it holds an integer.
+struct SampleColumn {
+  std::string name;  // "t", "tick", "p_DM_x", ..., "control_status"
+  std::string unit;  // "s", "m", "m/s", "N", "J", ""
+  bool integer = false;
+};
+
+// The samples CSV's columns in file order (the Python API's
+// Recording.samples() keys are the same).
+const std::vector<SampleColumn>& sample_columns();
+
+// Sample `s` as one value per sample_columns() entry (integers exactly,
+// below 2^53). `row` must hold sample_columns().size() values. Real-time safe.
+void sample_values(const LoopSample& s, std::span<double> row) noexcept;
 
 // Writes the samples CSV to `out` and the events CSV next to it; returns the
 // events file's path. Throws FileError.

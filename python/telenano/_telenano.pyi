@@ -1,0 +1,207 @@
+"""Type stubs of telenano._telenano (the C++ library's bindings). SI units."""
+
+import os
+from typing import Callable, Optional, Sequence, Union
+
+import numpy as np
+import numpy.typing as npt
+
+_Path = Union[str, os.PathLike]
+_Vec3 = tuple[float, float, float]
+
+class FormatError(ValueError):
+    """A file whose content is damaged or not in the expected format."""
+
+class Channel:
+    """One channel of a scan: an immutable height map in frame S."""
+
+    def __init__(
+        self,
+        data: npt.ArrayLike,
+        xreal: float,
+        yreal: float,
+        title: str = "Height",
+        z_unit: str = "m",
+        xy_unit: str = "m",
+        id: int = 0,
+    ) -> None: ...
+    @property
+    def id(self) -> int: ...
+    @property
+    def title(self) -> str: ...
+    @property
+    def xres(self) -> int: ...
+    @property
+    def yres(self) -> int: ...
+    @property
+    def xreal(self) -> float: ...
+    @property
+    def yreal(self) -> float: ...
+    @property
+    def xoff(self) -> float: ...
+    @property
+    def yoff(self) -> float: ...
+    @property
+    def dx(self) -> float: ...
+    @property
+    def dy(self) -> float: ...
+    @property
+    def xy_unit(self) -> str: ...
+    @property
+    def z_unit(self) -> str: ...
+    @property
+    def metadata(self) -> dict[str, str]: ...
+    @property
+    def data(self) -> npt.NDArray[np.float32]:
+        """Read-only (yres, xres) view of the samples, row 0 the top row."""
+    @property
+    def shape(self) -> tuple[int, int]: ...
+    def z_range(self) -> tuple[float, float]: ...
+    def fit_plane(self) -> tuple[float, float, float]: ...
+    def level_plane(self) -> Channel: ...
+    def flatten_lines(self, method: str = "median") -> Channel: ...
+    def crop(self, col: int, row: int, width: int, height: int) -> Channel: ...
+    def resample(self, xres: int, yres: int, interpolation: str = "bicubic") -> Channel: ...
+
+class Scan:
+    """A scan file's channels in file order."""
+
+    def __init__(self, channels: Sequence[Channel], format: str = "python") -> None: ...
+    @property
+    def format(self) -> str: ...
+    @property
+    def channels(self) -> list[Channel]: ...
+    def channel(self, id: int) -> Channel: ...
+    def __len__(self) -> int: ...
+    def __getitem__(self, index: int) -> Channel: ...
+
+def read_scan(spec: _Path) -> Scan: ...
+def write_gsf(path: _Path, channel: Channel) -> None: ...
+def write_gwy(path: _Path, channels: Union[Scan, Channel, Sequence[Channel]]) -> None: ...
+def contact_md(
+    radius: float,
+    youngs_modulus: float,
+    poisson: float,
+    work_of_adhesion: float,
+    *,
+    z0: Optional[float] = None,
+    sigma0: Optional[float] = None,
+    sample_youngs_modulus: Optional[float] = None,
+    sample_poisson: Optional[float] = None,
+) -> dict[str, float]: ...
+def force_curve(
+    radius: float,
+    youngs_modulus: float,
+    poisson: float,
+    work_of_adhesion: float,
+    *,
+    z0: Optional[float] = None,
+    sigma0: Optional[float] = None,
+    sample_youngs_modulus: Optional[float] = None,
+    sample_poisson: Optional[float] = None,
+    start: float = 2e-9,
+    end: float = -1e-9,
+    points: int = 2001,
+) -> dict[str, object]: ...
+def md_points(lambda_: float) -> dict[str, float]: ...
+def fit_adhesion(
+    pull_off_force: float,
+    jump_in_separation: float,
+    *,
+    radius: float,
+    youngs_modulus: float,
+    poisson: float,
+    sample_youngs_modulus: Optional[float] = None,
+    sample_poisson: Optional[float] = None,
+) -> dict[str, float]: ...
+def cantilever(
+    length: float,
+    width: float,
+    thickness: float,
+    tip_height: float,
+    *,
+    tilt_deg: float = 0.0,
+    poisson: float = 0.27,
+    kz: Optional[float] = None,
+    youngs_modulus: Optional[float] = None,
+    yield_strength: Optional[float] = None,
+    density: Optional[float] = None,
+    temperature: float = 298.15,
+    sensitivity: float = 34.4e-9,
+) -> dict[str, float]: ...
+def experiment_names() -> list[str]: ...
+def run_experiment(
+    name: str,
+    out: _Path,
+    *,
+    config: Optional[_Path] = None,
+    progress: Optional[Callable[[float], None]] = None,
+) -> dict[str, object]: ...
+
+class Recording:
+    """A session file read back."""
+
+    @property
+    def version(self) -> int: ...
+    @property
+    def sample_rate(self) -> float: ...
+    @property
+    def created_unix_ns(self) -> int: ...
+    @property
+    def description(self) -> str: ...
+    @property
+    def blocks(self) -> int: ...
+    @property
+    def file_bytes(self) -> int: ...
+    @property
+    def tail_bytes_dropped(self) -> int: ...
+    @property
+    def tail_reason(self) -> str: ...
+    def __len__(self) -> int: ...
+    def samples(self) -> dict[str, npt.NDArray[np.float64]]: ...
+    @staticmethod
+    def sample_units() -> dict[str, str]: ...
+    def events(self) -> list[dict[str, object]]: ...
+    def export_csv(self, out: _Path) -> str: ...
+    def export_hdf5(self, out: _Path) -> None: ...
+
+def read_recording(path: _Path) -> Recording: ...
+
+class Afm:
+    """The simulated AFM over a channel in metres."""
+
+    def __init__(
+        self,
+        surface: Channel,
+        *,
+        config: Optional[_Path] = None,
+        start: Optional[_Vec3] = None,
+        clearance: Optional[float] = None,
+    ) -> None: ...
+    @property
+    def start(self) -> _Vec3: ...
+    def command(self, p_ST: _Vec3, hold: bool = False) -> None: ...
+    def step(self, dt: float) -> dict[str, object]: ...
+    def follow(self, setpoints: npt.ArrayLike, dt: float) -> dict[str, npt.NDArray[np.float64]]: ...
+    @property
+    def reading(self) -> dict[str, object]: ...
+    @property
+    def status(self) -> dict[str, object]: ...
+    @property
+    def truth(self) -> dict[str, object]: ...
+    @property
+    def kz(self) -> float: ...
+
+def run(
+    trajectory: Union[npt.ArrayLike, _Path],
+    *,
+    surface: Optional[str] = None,
+    config: Optional[_Path] = None,
+    out: Optional[_Path] = None,
+    rate_hz: Optional[float] = None,
+    seed: Optional[int] = None,
+    position_scale: Optional[float] = None,
+    force_scale: Optional[float] = None,
+    clearance: Optional[float] = None,
+    progress: Optional[Callable[[float], None]] = None,
+) -> dict[str, npt.NDArray[np.float64]]: ...

@@ -1,0 +1,56 @@
+"""telenano.run (a custom trajectory through the experiments' pipeline)
+and the simulated AFM."""
+
+import numpy as np
+import pytest
+
+import telenano
+
+# Down 30 mm (30 nm at the tip at alpha_p = 1e-6) in 1 s, hold, back up.
+TOUCH = np.array([[0.0, 0, 0, 0], [0.2, 0, 0, 0], [1.2, 0, -30e-3, 0], [1.5, 0, -30e-3, 0], [2.5, 0, 0, 0]])
+
+
+def test_run_ticks_the_pipeline_deterministically(tmp_path):
+    seen = []
+    a = telenano.run(TOUCH, out=tmp_path, progress=seen.append)
+    b = telenano.run(TOUCH)
+    assert list(a) == (tmp_path / "trace.csv").read_text().splitlines()[0].split(",")
+    assert len(a["t_s"]) == 2501  # 2.5 s at 1 kHz, both ends
+    for k in a:
+        assert np.array_equal(a[k], b[k]), k
+    assert a["contact"].max() == 1.0  # it touched ...
+    assert a["contact"][-1] == 0.0  # ... and came off
+    assert a["fz_N"].min() < -50e-9  # the pull-off
+    assert seen[-1] == 1.0
+    assert (tmp_path / "session.tnrec").exists()
+    assert len(telenano.read_recording(tmp_path / "session.tnrec")) == 2501
+
+
+def test_run_takes_a_csv_trajectory(tmp_path):
+    path = tmp_path / "t.csv"
+    np.savetxt(path, TOUCH, delimiter=",", header="t,x,y,z", comments="")
+    a = telenano.run(str(path), rate_hz=500.0)
+    assert len(a["t_s"]) == 1251
+
+
+def test_run_errors():
+    with pytest.raises(ValueError, match="trajectory"):
+        telenano.run(np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="trajectory"):
+        telenano.run(np.array([[0.0, 0, 0, 0], [0.0, 0, 0, 0]]))  # times must increase
+    with pytest.raises(ValueError, match="rate_hz"):
+        telenano.run(TOUCH, rate_hz=5.0)
+
+
+def test_afm_approach_jumps_in():
+    ch = telenano.read_scan("synthetic:tips,xres=64,yres=64")[0]
+    afm = telenano.Afm(ch)
+    assert afm.kz > 0
+    n = 4000
+    z = np.linspace(0.0, -30e-9, n)  # the fine stage down 30 nm from 20 nm above the apex
+    r = afm.follow(np.column_stack([np.zeros(n), np.zeros(n), z]), 1e-4)
+    assert r["contact"].max() == 1.0
+    assert r["f_T_S_z"].max() > 0.0
+    assert afm.status["fault"] == "none" or afm.status["fault"]
+    reading = afm.step(1e-4)
+    assert reading["in_contact"] and "f_T_S" in reading
