@@ -11,7 +11,8 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
   -DTELENANO_BUILD_TESTS=OFF -DTELENANO_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16 >/dev/null
-cmake --build build --target telenano
+# telenano_python: the Python API in build/python (PYTHONPATH=build/python python3 -c "import telenano").
+cmake --build build --target telenano telenano_python
 if [[ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" && -z "${TELENANO_HEADLESS:-}" ]]; then
   exec ./build/src/app/telenano gui --device virtual "$@"
 fi

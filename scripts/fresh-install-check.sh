@@ -5,7 +5,8 @@
 # the repository. Each check runs in a throw-away copy of it (an overlay): it
 # installs telenano's packages with `scripts/install-deps.sh --tests`,
 # configures the project (tests and benchmarks on, so that every package they
-# need is looked for), builds the `telenano` target, and runs `telenano --help`
+# need is looked for), builds the `telenano` and `telenano_python` targets,
+# imports telenano (the Python API), runs `telenano --help`
 # and one headless `telenano render`; then it checks that the tools the test
 # suite calls are there. A package the build needs but install-deps.sh does
 # not name fails here, even when the machine running the check has it.
@@ -186,8 +187,9 @@ step install-deps in_root 'bash scripts/install-deps.sh --tests'
 # about half the time of the demo's release build.
 step configure in_root 'cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DCMAKE_C_FLAGS_DEBUG=-O0 -DTELENANO_WERROR=ON \
   -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=16'
-step build in_root "cmake --build build -j $(nproc) --target telenano"
+step build in_root "cmake --build build -j $(nproc) --target telenano telenano_python"
 step help in_root 'build/src/app/telenano --help && build/src/app/telenano render --help'
+step python in_root 'PYTHONPATH=build/python python3 -c "import telenano, numpy; print(\"import telenano:\", telenano.read_scan(\"synthetic:tips,xres=32,yres=32\")[0].data.shape)"'
 step render in_root 'build/src/app/telenano render --surface synthetic:tips,xres=64,yres=64 --view 3d \
   --tip 4.5e-6,4.5e-6,0.3e-6 --force 0,0,5e-8 --out /tmp/fresh.png --size 320x240
   head -c 4 /tmp/fresh.png | tail -c 3 | grep -qx PNG || { echo "/tmp/fresh.png is not a PNG"; exit 1; }
@@ -197,6 +199,7 @@ step render in_root 'build/src/app/telenano render --surface synthetic:tips,xres
 # sanitizer runtimes (a one-line fuzz target, built and run once).
 step test-tools in_root 'for t in xvfb-run xauth Xvfb ip tc iptables gwyddion clang++ clang-format-14 idlc; do
     command -v $t >/dev/null || { echo "missing: $t"; exit 1; }; done
+  python3 -c "import pytest, matplotlib" || { echo "missing: python3-pytest or python3-matplotlib"; exit 1; }
   printf "%s\n" "#include <cstddef>" "#include <cstdint>" \
     "extern \"C\" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }" >/tmp/f.cpp
   clang++ -fsanitize=fuzzer,address,undefined /tmp/f.cpp -o /tmp/f && /tmp/f -runs=1'

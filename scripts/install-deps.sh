@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages telenano needs. Run as root.
-#   install-deps.sh            what building and running the telenano command needs
+#   install-deps.sh            what building and running the telenano command and
+#                              `import telenano` (the Python API) need
 #   install-deps.sh --tests    plus what the test suite needs (GoogleTest and Google
 #                              Benchmark, clang for the fuzzers, clang-format for the
 #                              style check, gwyddion for the
@@ -20,6 +21,7 @@ build_pkgs=(
   libtomlplusplus-dev        # experiment configs (configs/paper.toml)
   libplplot-dev plplot-driver-cairo   # experiment plots (force.png)
   cyclonedds-dev cyclonedds-tools     # master and slave stations over DDS (idlc is in -tools)
+  pybind11-dev python3-dev python3-numpy   # the Python API (python/, `import telenano`)
 )
 test_pkgs=(
   libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs
@@ -31,6 +33,7 @@ test_pkgs=(
   iproute2                   # network-namespace tests (ip, tc netem)
   iptables libnetfilter-queue-dev   # ... the same delay and loss in user space where the kernel has no netem
   debootstrap                # scripts/fresh-install-check.sh
+  python3-pytest python3-matplotlib   # the Python API's tests and its examples (matplotlib's Agg backend)
 )
 
 pkgs=("${build_pkgs[@]}")

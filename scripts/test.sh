@@ -27,8 +27,8 @@ stage() {  # prints how long the previous stage took, then the next one's title
   echo "== $1 =="
 }
 
-stage "style: clang-format-14 --dry-run -Werror on src/ and include/"
-find src include -name '*.cpp' -o -name '*.hpp' -o -name '*.h' | sort | xargs clang-format-14 --dry-run -Werror
+stage "style: clang-format-14 --dry-run -Werror on src/, include/ and python/src/"
+find src include python/src -name '*.cpp' -o -name '*.hpp' -o -name '*.h' | sort | xargs clang-format-14 --dry-run -Werror
 
 if [[ -n "${TELENANO_IN_FRESH_ROOT:-}" ]]; then
   stage "fresh-install check: skipped, this is the fresh root it made"

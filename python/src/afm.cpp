@@ -43,7 +43,7 @@ py::dict reading_dict(const slave::SlaveReading& r) {
 Vec3 vec3_of(const std::array<double, 3>& a) { return Vec3(a[0], a[1], a[2]); }
 
 // Columns of Afm.follow's result.
-const std::vector<std::string> kFollowColumns{"t",    "p_ST_x", "p_ST_y", "p_ST_z",     "f_T_S_x",
+const std::vector<std::string> kFollowColumns{"t",       "p_ST_x",  "p_ST_y",     "p_ST_z",  "f_T_S_x",
                                               "f_T_S_y", "f_T_S_z", "deflection", "contact", "gap"};
 
 }  // namespace
@@ -68,8 +68,9 @@ void bind_afm(py::module_& m) {
            py::arg("clearance") = py::none(),
            "The instrument of `config` (an experiment TOML; default the paper's) over `surface`: the undeflected "
            "tip `clearance` [m] above the highest pixel, or at `start` (x, y, z in S [m]).")
-      .def_property_readonly("start", [](const Afm& a) { return vec(a.start); },
-                             "The surface point the tip starts over (or the given start) in S [m].")
+      .def_property_readonly(
+          "start", [](const Afm& a) { return vec(a.start); },
+          "The surface point the tip starts over (or the given start) in S [m].")
       .def(
           "command",
           [](Afm& a, const std::array<double, 3>& p_ST, bool hold) {
@@ -107,8 +108,15 @@ void bind_afm(py::module_& m) {
                 const slave::SlaveReading& r = a.afm->reading();
                 const slave::SimulatedAfmTruth t = a.afm->truth();
                 double* row = out + i * cols;
-                const double v[] = {r.t,        r.p_ST.x(),  r.p_ST.y(),  r.p_ST.z(),         r.f_T_S.x(),
-                                    r.f_T_S.y(), r.f_T_S.z(), r.deflection, r.in_contact ? 1.0 : 0.0,
+                const double v[] = {r.t,
+                                    r.p_ST.x(),
+                                    r.p_ST.y(),
+                                    r.p_ST.z(),
+                                    r.f_T_S.x(),
+                                    r.f_T_S.y(),
+                                    r.f_T_S.z(),
+                                    r.deflection,
+                                    r.in_contact ? 1.0 : 0.0,
                                     t.tip != nullptr ? t.tip->gap_undeflected : 0.0};
                 for (std::size_t k = 0; k < cols; ++k) row[k] = v[k];
               }
@@ -129,20 +137,22 @@ void bind_afm(py::module_& m) {
                                d["peak_force"] = s.peak_force;
                                return d;
                              })
-      .def_property_readonly("truth",
-                             [](const Afm& a) {
-                               const slave::SimulatedAfmTruth t = a.afm->truth();
-                               py::dict d;
-                               d["p_base_S"] = vec(t.p_base_S);
-                               if (t.tip != nullptr) {
-                                 d["gap"] = t.tip->gap_undeflected;
-                                 d["f_T_S"] = vec(t.tip->f_T_S);
-                                 d["p_ST"] = vec(t.tip->p_ST);
-                               }
-                               return d;
-                             },
-                             "The simulation's truth: the undeflected apex p_base_S, the gap g0, the true force.")
-      .def_property_readonly("kz", [](const Afm& a) { return a.afm->cantilever().kz(); }, "[N/m]");
+      .def_property_readonly(
+          "truth",
+          [](const Afm& a) {
+            const slave::SimulatedAfmTruth t = a.afm->truth();
+            py::dict d;
+            d["p_base_S"] = vec(t.p_base_S);
+            if (t.tip != nullptr) {
+              d["gap"] = t.tip->gap_undeflected;
+              d["f_T_S"] = vec(t.tip->f_T_S);
+              d["p_ST"] = vec(t.tip->p_ST);
+            }
+            return d;
+          },
+          "The simulation's truth: the undeflected apex p_base_S, the gap g0, the true force.")
+      .def_property_readonly(
+          "kz", [](const Afm& a) { return a.afm->cantilever().kz(); }, "[N/m]");
 }
 
 }  // namespace telenano::python

@@ -4,19 +4,19 @@
 // owners that keep a scan's samples alive behind a numpy array.
 #pragma once
 
-#include <pybind11/numpy.h>
-#include <pybind11/pybind11.h>
-#include <pybind11/stl.h>
-
 #include <initializer_list>
 #include <memory>
 #include <span>
 #include <string>
-#include <vector>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "telenano/core/error.hpp"
 #include "telenano/surface/height_map.hpp"

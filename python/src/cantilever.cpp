@@ -1,10 +1,11 @@
 // The rectangular cantilever's mechanics (paper eqs. 1-4): the same document
 // as `telenano cantilever --json` (slave::cantilever_report).
+#include "telenano/physics/cantilever.hpp"
+
 #include <optional>
 
 #include "bindings.hpp"
 #include "telenano/core/constants.hpp"
-#include "telenano/physics/cantilever.hpp"
 #include "telenano/slave/cantilever_report.hpp"
 
 namespace telenano::python {

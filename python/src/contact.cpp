@@ -16,17 +16,17 @@ namespace {
 
 // The library's names of the pair's parameters, as the Python arguments call them.
 constexpr ArgName kMdNames[] = {{"radius", "radius"},
-                                                     {"tip.E", "youngs_modulus"},
-                                                     {"tip.nu", "poisson"},
-                                                     {"sample.E", "sample_youngs_modulus"},
-                                                     {"sample.nu", "sample_poisson"},
-                                                     {"work_of_adhesion", "work_of_adhesion"},
-                                                     {"z0", "z0"},
-                                                     {"sigma0", "sigma0"},
-                                                     {"lambda", "radius (gives lambda)"},
-                                                     {"start", "start"},
-                                                     {"end", "end"},
-                                                     {"points", "points"}};
+                                {"tip.E", "youngs_modulus"},
+                                {"tip.nu", "poisson"},
+                                {"sample.E", "sample_youngs_modulus"},
+                                {"sample.nu", "sample_poisson"},
+                                {"work_of_adhesion", "work_of_adhesion"},
+                                {"z0", "z0"},
+                                {"sigma0", "sigma0"},
+                                {"lambda", "radius (gives lambda)"},
+                                {"start", "start"},
+                                {"end", "end"},
+                                {"points", "points"}};
 
 physics::MaugisDugdaleParameters md_parameters(double radius, double youngs, double poisson, double work,
                                                std::optional<double> z0, std::optional<double> sigma0,
@@ -51,7 +51,8 @@ void bind_contact(py::module_& m) {
       [](double radius, double youngs, double poisson, double work, std::optional<double> z0,
          std::optional<double> sigma0, std::optional<double> sample_youngs, std::optional<double> sample_poisson) {
         const auto p = md_parameters(radius, youngs, poisson, work, z0, sigma0, sample_youngs, sample_poisson);
-        return to_python(with_arg_names(kMdNames, [&] { return physics::md_report(physics::MaugisDugdaleContact(p)); }));
+        return to_python(
+            with_arg_names(kMdNames, [&] { return physics::md_report(physics::MaugisDugdaleContact(p)); }));
       },
       py::arg("radius"), py::arg("youngs_modulus"), py::arg("poisson"), py::arg("work_of_adhesion"), py::kw_only(),
       py::arg("z0") = py::none(), py::arg("sigma0") = py::none(), py::arg("sample_youngs_modulus") = py::none(),
@@ -88,8 +89,7 @@ void bind_contact(py::module_& m) {
       },
       py::arg("radius"), py::arg("youngs_modulus"), py::arg("poisson"), py::arg("work_of_adhesion"), py::kw_only(),
       py::arg("z0") = py::none(), py::arg("sigma0") = py::none(), py::arg("sample_youngs_modulus") = py::none(),
-      py::arg("sample_poisson") = py::none(), py::arg("start") = 2e-9, py::arg("end") = -1e-9,
-      py::arg("points") = 2001,
+      py::arg("sample_poisson") = py::none(), py::arg("start") = 2e-9, py::arg("end") = -1e-9, py::arg("points") = 2001,
       "The rigid approach-retract curve (contact md --sweep): arrays separation_m, force_N, contact_radius_m, "
       "attached, approach (1 on the approach leg), and its summary (the --sweep JSON's curve keys).");
   m.def(
@@ -110,9 +110,8 @@ void bind_contact(py::module_& m) {
         physics::AdhesionFit f;
         {
           py::gil_scoped_release release;
-          f = with_arg_names(kMdNames, [&] {
-            return physics::fit_adhesion(radius, tip, sample, pull_off_force, jump_in_separation);
-          });
+          f = with_arg_names(
+              kMdNames, [&] { return physics::fit_adhesion(radius, tip, sample, pull_off_force, jump_in_separation); });
         }
         py::dict d;
         d["work_of_adhesion"] = f.work_of_adhesion;

@@ -44,8 +44,7 @@ void bind_experiment(py::module_& m) {
         }
         return to_python(summary);
       },
-      py::arg("name"), py::arg("out"), py::kw_only(), py::arg("config") = py::none(),
-      py::arg("progress") = py::none(),
+      py::arg("name"), py::arg("out"), py::kw_only(), py::arg("config") = py::none(), py::arg("progress") = py::none(),
       "Runs the experiment `name` (experiment_names()) writing its files into `out`; returns the summary of "
       "`telenano experiment NAME --json` (\"out\" included). `config`: a TOML file over the experiment's defaults; "
       "`progress`: called with the fraction done. loop-times runs without its graphics row.");

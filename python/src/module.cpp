@@ -8,18 +8,12 @@ namespace telenano::python {
 
 py::object to_python(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null:
-      return py::none();
-    case nlohmann::json::value_t::boolean:
-      return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer:
-      return py::int_(j.get<std::int64_t>());
-    case nlohmann::json::value_t::number_unsigned:
-      return py::int_(j.get<std::uint64_t>());
-    case nlohmann::json::value_t::number_float:
-      return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string:
-      return py::str(j.get_ref<const std::string&>());
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<std::int64_t>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<std::uint64_t>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string: return py::str(j.get_ref<const std::string&>());
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& e : j) l.append(to_python(e));
@@ -30,15 +24,14 @@ py::object to_python(const nlohmann::json& j) {
       for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value());
       return d;
     }
-    default:
-      return py::none();
+    default: return py::none();
   }
 }
 
 py::dict columns_dict(const py::array_t<double>& table, const std::vector<std::string>& names) {
   py::dict d;
   py::object t = table;
-  for (std::size_t k = 0; k < names.size(); ++k) d[py::str(names[k])] = t[py::make_tuple(py::slice(), k)];
+  for (std::size_t k = 0; k < names.size(); ++k) d[py::str(names[k])] = t[py::make_tuple(py::ellipsis(), k)];
   return d;
 }
 
@@ -47,8 +40,9 @@ py::dict columns_dict(const py::array_t<double>& table, const std::vector<std::s
 PYBIND11_MODULE(_telenano, m) {
   using namespace telenano;
   namespace py = pybind11;
-  m.doc() = "telenano's C++ library: AFM scans, contact mechanics, the cantilever, the experiments, recordings, "
-            "the simulated AFM and scripted teleoperation runs (docs/python.md)";
+  m.doc() =
+      "telenano's C++ library: AFM scans, contact mechanics, the cantilever, the experiments, recordings, "
+      "the simulated AFM and scripted teleoperation runs (docs/python.md)";
   // A damaged file or a file in another format: a ValueError (the content
   // is wrong), not an OSError. One reference kept for the process's life.
   static PyObject* format_error = PyErr_NewExceptionWithDoc(

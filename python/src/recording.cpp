@@ -30,7 +30,8 @@ std::vector<std::string> sample_column_names() {
 void bind_recording(py::module_& m) {
   py::class_<Recording>(m, "Recording", "A session file read back (runtime::read_recording); immutable.")
       .def_property_readonly("version", [](const Recording& r) { return r.rec->version; })
-      .def_property_readonly("sample_rate", [](const Recording& r) { return r.rec->sample_rate; }, "[Hz]")
+      .def_property_readonly(
+          "sample_rate", [](const Recording& r) { return r.rec->sample_rate; }, "[Hz]")
       .def_property_readonly("created_unix_ns", [](const Recording& r) { return r.rec->created_unix_ns; })
       .def_property_readonly("description", [](const Recording& r) { return r.rec->description; })
       .def_property_readonly("blocks", [](const Recording& r) { return r.rec->blocks; })
@@ -80,8 +81,9 @@ void bind_recording(py::module_& m) {
             py::gil_scoped_release release;
             return runtime::export_csv(*r.rec, out);
           },
-          py::arg("out"), "Writes the samples CSV (and the events, objects, fixtures CSVs beside it); returns the "
-                          "events file's path.")
+          py::arg("out"),
+          "Writes the samples CSV (and the events, objects, fixtures CSVs beside it); returns the "
+          "events file's path.")
       .def(
           "export_hdf5",
           [](const Recording& r, const std::filesystem::path& out) {

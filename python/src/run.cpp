@@ -75,7 +75,8 @@ void bind_run(py::module_& m) {
       py::arg("position_scale") = py::none(), py::arg("force_scale") = py::none(), py::arg("clearance") = py::none(),
       py::arg("progress") = py::none(),
       "Runs the pipeline (scripted hand -> bilateral controller -> simulated AFM -> force -> hand) along "
-      "`trajectory` (rows t [s], x, y, z [m] in the device frame D, optional buttons; or a CSV file t,x,y,z[,buttons]), "
+      "`trajectory` (rows t [s], x, y, z [m] in the device frame D, optional buttons; or a CSV file "
+      "t,x,y,z[,buttons]), "
       "deterministically, tick by tick. Returns trace.csv's columns as arrays (t_s, master_*_m, slave_*_m, "
       "deflection_m, fx_N.., hand_f*_N, gap_m, base_height_m, contact, fed_f*_N). `config`: an experiment TOML "
       "(configs/paper.toml's keys); `out`: a folder for session.tnrec and trace.csv.");

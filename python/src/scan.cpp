@@ -1,6 +1,7 @@
 // Scans: reading any supported file or synthetic spec, the channels as
 // read-only numpy views, processing (each returns a new channel) and the
 // .gsf / .gwy writers. All of it calls telenano::surface.
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -110,40 +111,45 @@ void bind_scan(py::module_& m) {
           "data", [](py::object self) { return channel_array(self.cast<const Channel&>(), self); },
           "Read-only float32 array (yres, xres) sharing the channel's memory; row 0 is the top row.")
       .def_property_readonly("shape", [](const Channel& c) { return py::make_tuple(c.map->yres, c.map->xres); })
-      .def("z_range", [](const Channel& c) { return c.map->z_range(); },
-           "(min, max) of the finite values [z_unit].")
-      .def("fit_plane",
-           [](const Channel& c) {
-             const surface::Plane p = surface::fit_plane(*c.map);
-             return py::make_tuple(p.a, p.bx, p.by);
-           },
-           "The least-squares plane z = a + bx x + by y as (a, bx, by).")
-      .def("level_plane",
-           [](const Channel& c) {
-             surface::HeightMap copy = *c.map;
-             surface::level_plane(copy);
-             return own(std::move(copy));
-           },
-           "A copy with the fitted plane subtracted (Gwyddion's plane level).")
-      .def("flatten_lines",
-           [](const Channel& c, const std::string& method) {
-             surface::HeightMap copy = *c.map;
-             surface::flatten_lines(copy, line_method(method));
-             return own(std::move(copy));
-           },
-           py::arg("method") = "median", "A copy with each row's median (or mean) subtracted (align rows).")
-      .def("crop",
-           [](const Channel& c, std::size_t col, std::size_t row, std::size_t width, std::size_t height) {
-             return own(surface::crop(*c.map, col, row, width, height));
-           },
-           py::arg("col"), py::arg("row"), py::arg("width"), py::arg("height"),
-           "The width x height sub-map whose top-left pixel is (row, col).")
-      .def("resample",
-           [](const Channel& c, std::size_t xres, std::size_t yres, const std::string& how) {
-             return own(surface::resample(*c.map, xres, yres, interpolation(how)));
-           },
-           py::arg("xres"), py::arg("yres"), py::arg("interpolation") = "bicubic",
-           "The map on a new xres x yres grid over the same area.")
+      .def(
+          "z_range", [](const Channel& c) { return c.map->z_range(); }, "(min, max) of the finite values [z_unit].")
+      .def(
+          "fit_plane",
+          [](const Channel& c) {
+            const surface::Plane p = surface::fit_plane(*c.map);
+            return py::make_tuple(p.a, p.bx, p.by);
+          },
+          "The least-squares plane z = a + bx x + by y as (a, bx, by).")
+      .def(
+          "level_plane",
+          [](const Channel& c) {
+            surface::HeightMap copy = *c.map;
+            surface::level_plane(copy);
+            return own(std::move(copy));
+          },
+          "A copy with the fitted plane subtracted (Gwyddion's plane level).")
+      .def(
+          "flatten_lines",
+          [](const Channel& c, const std::string& method) {
+            surface::HeightMap copy = *c.map;
+            surface::flatten_lines(copy, line_method(method));
+            return own(std::move(copy));
+          },
+          py::arg("method") = "median", "A copy with each row's median (or mean) subtracted (align rows).")
+      .def(
+          "crop",
+          [](const Channel& c, std::size_t col, std::size_t row, std::size_t width, std::size_t height) {
+            return own(surface::crop(*c.map, col, row, width, height));
+          },
+          py::arg("col"), py::arg("row"), py::arg("width"), py::arg("height"),
+          "The width x height sub-map whose top-left pixel is (row, col).")
+      .def(
+          "resample",
+          [](const Channel& c, std::size_t xres, std::size_t yres, const std::string& how) {
+            return own(surface::resample(*c.map, xres, yres, interpolation(how)));
+          },
+          py::arg("xres"), py::arg("yres"), py::arg("interpolation") = "bicubic",
+          "The map on a new xres x yres grid over the same area.")
       .def("__repr__", [](const Channel& c) {
         return "<telenano.Channel " + std::to_string(c.map->id) + " '" + c.map->title + "' " +
                std::to_string(c.map->xres) + "x" + std::to_string(c.map->yres) + " [" + c.map->z_unit + "]>";
@@ -158,8 +164,9 @@ void bind_scan(py::module_& m) {
              return Scan{std::move(f)};
            }),
            py::arg("channels"), py::arg("format") = "python", "A scan of these channels (copied).")
-      .def_property_readonly("format", [](const Scan& s) { return s.file->format; },
-                             "The format read: gwy, gsf, nanoscope, sxm, ascii, png, gwyddion or synthetic.")
+      .def_property_readonly(
+          "format", [](const Scan& s) { return s.file->format; },
+          "The format read: gwy, gsf, nanoscope, sxm, ascii, png, gwyddion or synthetic.")
       .def_property_readonly("channels",
                              [](const Scan& s) {
                                std::vector<Channel> v;
@@ -167,12 +174,13 @@ void bind_scan(py::module_& m) {
                                  v.push_back(channel_at(s, static_cast<py::ssize_t>(i)));
                                return v;
                              })
-      .def("channel",
-           [](const Scan& s, int id) {
-             const surface::HeightMap& c = s.file->channel(id);
-             return Channel{std::shared_ptr<const surface::HeightMap>(s.file, &c)};
-           },
-           py::arg("id"), "The channel with this id (ValueError when absent).")
+      .def(
+          "channel",
+          [](const Scan& s, int id) {
+            const surface::HeightMap& c = s.file->channel(id);
+            return Channel{std::shared_ptr<const surface::HeightMap>(s.file, &c)};
+          },
+          py::arg("id"), "The channel with this id (ValueError when absent).")
       .def("__len__", [](const Scan& s) { return s.file->channels.size(); })
       .def("__getitem__", &channel_at)
       .def("__repr__", [](const Scan& s) {
@@ -192,6 +200,21 @@ void bind_scan(py::module_& m) {
       py::arg("spec"),
       "Reads a scan file in any supported format (detected by content) or generates `synthetic:NAME[,key=value]`. "
       "OSError when unreadable, telenano.FormatError when damaged, ValueError for bad options.");
+  m.def(
+      "_time_read_scan",
+      [](const std::string& spec, int repeats) {
+        // The C++ side of python/bench/read_scan_bench.py: the read that
+        // read_scan makes, timed in C++ without Python in the loop [s].
+        std::vector<double> t;
+        py::gil_scoped_release release;
+        for (int i = 0; i < repeats; ++i) {
+          const auto t0 = std::chrono::steady_clock::now();
+          const surface::SurfaceFile f = surface::load_surface(spec);
+          t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        return t;
+      },
+      py::arg("spec"), py::arg("repeats") = 1, "Benchmark helper: seconds of each C++ load_surface(spec).");
   m.def(
       "write_gsf",
       [](const std::filesystem::path& path, const Channel& c) {

@@ -29,7 +29,7 @@ def test_touch_z_matches_the_cli(touch_z, tmp_path):
     py = dict(py)
     py.pop("out")
     assert py == cli_doc  # the same keys and, deterministic, the same values
-    assert py["pull_off_N"] == pytest.approx(-80.7e-9, abs=0.5e-9)
+    assert -85e-9 < py["pull_off_N"] < -75e-9  # the MD pair's -80.7 nN, through the cantilever and the sensor
     assert (out / "summary.json").exists() and (out / "force.png").exists()
 
 

@@ -39,7 +39,7 @@ def test_run_errors():
     with pytest.raises(ValueError, match="trajectory"):
         telenano.run(np.array([[0.0, 0, 0, 0], [0.0, 0, 0, 0]]))  # times must increase
     with pytest.raises(ValueError, match="rate_hz"):
-        telenano.run(TOUCH, rate_hz=5.0)
+        telenano.run(TOUCH, rate_hz=50000.0)  # beyond the session's 20 kHz
 
 
 def test_afm_approach_jumps_in():

@@ -71,9 +71,9 @@ void run_experiment(const ExperimentOptions& o) {
   const experiment::ExperimentConfig cfg = o.config.empty() ? base : experiment::load_config(o.config, base);
   const std::filesystem::path out = o.out;
   // The viewer's context only for the row that times it.
-  const experiment::NamedRun r = experiment::run_named(
-      o.name, cfg, out, progress_bar(o.name),
-      o.name == "loop-times" ? graphics_frame_timer(cfg) : experiment::FrameTimer{});
+  const experiment::NamedRun r =
+      experiment::run_named(o.name, cfg, out, progress_bar(o.name),
+                            o.name == "loop-times" ? graphics_frame_timer(cfg) : experiment::FrameTimer{});
   const nlohmann::json& doc = r.summary;
   if (o.json) {
     print_json(doc);

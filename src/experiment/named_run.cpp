@@ -20,8 +20,8 @@ nlohmann::json hand_keys(const HandMetrics& m) {
 }  // namespace
 
 const std::vector<std::string>& experiment_names() {
-  static const std::vector<std::string> names{"touch-z",       "touch-xy", "deform-sequence", "loop-times",
-                                              "push-particle", "push-rod", "drift"};
+  static const std::vector<std::string> names{"touch-z",  "touch-xy", "deform-sequence", "loop-times", "push-particle",
+                                              "push-rod", "drift"};
   return names;
 }
 
@@ -48,10 +48,10 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
            {"predicted_jump_off_separation_m", r.predicted.jump_off_separation}};
     doc.update(hand_keys(r.hand));
     text += fmt::format(
-          "touch-z: pull-off {:.1f} nN, max repulsive {:.1f} nN, jump-in at {:.3f} nm (predicted {:.3f}), "
-          "jump-off at {:.3f} nm (predicted {:.3f})\n",
-          1e9 * r.pull_off_N, 1e9 * r.max_repulsive_N, 1e9 * r.jump_in_separation_m,
-          1e9 * r.predicted.jump_in_separation, 1e9 * r.jump_off_separation_m, 1e9 * r.predicted.jump_off_separation);
+        "touch-z: pull-off {:.1f} nN, max repulsive {:.1f} nN, jump-in at {:.3f} nm (predicted {:.3f}), "
+        "jump-off at {:.3f} nm (predicted {:.3f})\n",
+        1e9 * r.pull_off_N, 1e9 * r.max_repulsive_N, 1e9 * r.jump_in_separation_m, 1e9 * r.predicted.jump_in_separation,
+        1e9 * r.jump_off_separation_m, 1e9 * r.predicted.jump_off_separation);
   } else if (name == "touch-xy") {
     const auto r = run_touch_xy(config, out, progress);
     doc = {{"fx_min_N", r.fx_min_N},
@@ -60,9 +60,8 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
            {"fy_max_N", r.fy_max_N},
            {"contact_ticks", r.contact_ticks}};
     doc.update(hand_keys(r.hand));
-    text += fmt::format(
-          "touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n", 1e9 * r.fx_min_N,
-          1e9 * r.fx_max_N, 1e9 * r.fy_min_N, 1e9 * r.fy_max_N, r.contact_ticks);
+    text += fmt::format("touch-xy: Fx from {:.1f} to {:.1f} nN, Fy from {:.1f} to {:.1f} nN, {} ticks in contact\n",
+                        1e9 * r.fx_min_N, 1e9 * r.fx_max_N, 1e9 * r.fy_min_N, 1e9 * r.fy_max_N, r.contact_ticks);
   } else if (name == "push-particle") {
     const auto r = run_push_particle(config, out, progress);
     doc = {{"critical_force_N", r.critical_force_N},
@@ -72,10 +71,10 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
            {"distance_m", r.distance_m},
            {"lateral_deviation_m", r.lateral_deviation_m}};
     text += fmt::format(
-          "push-particle: break-away at {:.3f} nN (predicted {:.3f} nN, {}), {} over {:.1f} nm of a {:.1f} nm push, "
-          "{:.2f} nm off the line\n",
-          1e9 * r.critical_force_N, 1e9 * r.predicted_critical_force_N, r.predicted_mode, r.mode, 1e9 * r.distance_m,
-          1e9 * r.push_distance_m, 1e9 * r.lateral_deviation_m);
+        "push-particle: break-away at {:.3f} nN (predicted {:.3f} nN, {}), {} over {:.1f} nm of a {:.1f} nm push, "
+        "{:.2f} nm off the line\n",
+        1e9 * r.critical_force_N, 1e9 * r.predicted_critical_force_N, r.predicted_mode, r.mode, 1e9 * r.distance_m,
+        1e9 * r.push_distance_m, 1e9 * r.lateral_deviation_m);
   } else if (name == "push-rod") {
     const auto r = run_push_rod(config, out, progress);
     doc = {{"rotation_deg", r.rotation_deg},
@@ -89,12 +88,12 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
            {"predicted_middle_strain", r.predicted_middle_strain},
            {"breaking_strain", r.breaking_strain}};
     text += fmt::format(
-          "push-rod: the end push turned it {:.1f} deg at {:.1f} nN (the bending tube's statics {:.1f} nN, a rigid "
-          "rod's {:.1f} nN, strain {:.2f} %); the middle push bent it to {:.2f} % (a rigid rod {:.2f} % at its "
-          "threshold, breaks at {:.2f} %): {}, {} piece(s)\n",
-          r.rotation_deg, 1e9 * r.end_peak_force_N, 1e9 * r.predicted_chain_rotation_load_N,
-          1e9 * r.predicted_rotation_load_N, 100.0 * r.predicted_end_strain, 100.0 * r.max_bending_strain,
-          100.0 * r.predicted_middle_strain, 100.0 * r.breaking_strain, r.broken ? "broken" : "whole", r.pieces);
+        "push-rod: the end push turned it {:.1f} deg at {:.1f} nN (the bending tube's statics {:.1f} nN, a rigid "
+        "rod's {:.1f} nN, strain {:.2f} %); the middle push bent it to {:.2f} % (a rigid rod {:.2f} % at its "
+        "threshold, breaks at {:.2f} %): {}, {} piece(s)\n",
+        r.rotation_deg, 1e9 * r.end_peak_force_N, 1e9 * r.predicted_chain_rotation_load_N,
+        1e9 * r.predicted_rotation_load_N, 100.0 * r.predicted_end_strain, 100.0 * r.max_bending_strain,
+        100.0 * r.predicted_middle_strain, 100.0 * r.breaking_strain, r.broken ? "broken" : "whole", r.pieces);
   } else if (name == "drift") {
     const auto r = run_drift(config, out, progress);
     const auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); };
@@ -126,7 +125,7 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
                         {"contact", f.in_contact},
                         {"dent_m", f.dent}});
       text += fmt::format("{:<8} Fz {:8.2f} nN  {:<10} dent {:5.2f} nm  {}\n", f.name, 1e9 * f.f_T_S.z(),
-                                 f.in_contact ? "contact" : "free", 1e9 * f.dent, f.png.string());
+                          f.in_contact ? "contact" : "free", 1e9 * f.dent, f.png.string());
     }
     doc = {{"frames", frames}, {"contact_sheet", r.contact_sheet.string()}};
   } else if (name == "loop-times") {
@@ -137,8 +136,8 @@ NamedRun run_named(std::string_view name, const ExperimentConfig& config, const 
     for (const auto& row : r.rows) {
       rows.push_back({{"name", row.name}, {"paper_s", row.paper_s}, {"p50_s", row.p50_s}, {"p99_s", row.p99_s}});
       text += fmt::format("{:<18} paper {:>10}  here median {:9.2f} us  p99 {:9.2f} us\n", row.name,
-                                 row.paper_s > 0 ? fmt::format("{:.1f} us", 1e6 * row.paper_s) : "-", 1e6 * row.p50_s,
-                                 1e6 * row.p99_s);
+                          row.paper_s > 0 ? fmt::format("{:.1f} us", 1e6 * row.paper_s) : "-", 1e6 * row.p50_s,
+                          1e6 * row.p99_s);
     }
     doc = {{"rows", rows}, {"realtime", r.realtime}, {"missed", r.missed}};
   } else {

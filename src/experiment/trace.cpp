@@ -32,10 +32,10 @@ TraceRow step_and_trace(runtime::TeleopStack& stack) {
 }
 
 const std::vector<std::string>& trace_columns(bool with_object) {
-  static const std::vector<std::string> plain{
-      "t_s",       "master_x_m", "master_y_m",    "master_z_m", "slave_x_m", "slave_y_m", "slave_z_m",
-      "deflection_m", "fx_N",    "fy_N",          "fz_N",       "hand_fx_N", "hand_fy_N", "hand_fz_N",
-      "gap_m",     "base_height_m", "contact",    "fed_fx_N",   "fed_fy_N",  "fed_fz_N"};
+  static const std::vector<std::string> plain{"t_s",           "master_x_m", "master_y_m",   "master_z_m", "slave_x_m",
+                                              "slave_y_m",     "slave_z_m",  "deflection_m", "fx_N",       "fy_N",
+                                              "fz_N",          "hand_fx_N",  "hand_fy_N",    "hand_fz_N",  "gap_m",
+                                              "base_height_m", "contact",    "fed_fx_N",     "fed_fy_N",   "fed_fz_N"};
   static const std::vector<std::string> object = [] {
     std::vector<std::string> c = plain;
     for (const char* n : {"object_x_m", "object_y_m", "tip_fx_N", "tip_fy_N", "tip_fz_N"}) c.emplace_back(n);
@@ -45,10 +45,26 @@ const std::vector<std::string>& trace_columns(bool with_object) {
 }
 
 void trace_values(const TraceRow& r, bool with_object, std::span<double> row) noexcept {
-  const double v[] = {r.t,          r.p_DM.x(),  r.p_DM.y(),  r.p_DM.z(),    r.p_ST.x(),        r.p_ST.y(),
-                      r.p_ST.z(),   r.deflection, r.f_T_S.x(), r.f_T_S.y(),  r.f_T_S.z(),       r.f_DM.x(),
-                      r.f_DM.y(),   r.f_DM.z(),  r.gap,       r.base_height, r.contact ? 1.0 : 0.0, r.f_fed_S.x(),
-                      r.f_fed_S.y(), r.f_fed_S.z()};
+  const double v[] = {r.t,
+                      r.p_DM.x(),
+                      r.p_DM.y(),
+                      r.p_DM.z(),
+                      r.p_ST.x(),
+                      r.p_ST.y(),
+                      r.p_ST.z(),
+                      r.deflection,
+                      r.f_T_S.x(),
+                      r.f_T_S.y(),
+                      r.f_T_S.z(),
+                      r.f_DM.x(),
+                      r.f_DM.y(),
+                      r.f_DM.z(),
+                      r.gap,
+                      r.base_height,
+                      r.contact ? 1.0 : 0.0,
+                      r.f_fed_S.x(),
+                      r.f_fed_S.y(),
+                      r.f_fed_S.z()};
   std::size_t k = 0;
   for (double x : v) row[k++] = x;
   if (!with_object) return;
