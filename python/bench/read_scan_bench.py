@@ -6,8 +6,9 @@ numpy view (.data, no copy) against the library's load_surface timed in C++
 
     PYTHONPATH=build/python python3 python/bench/read_scan_bench.py [--size N] [--repeats R] [--json]
 
-Reads alternate between the two sides (R each, from the page cache) and the
-medians are compared, so a busy machine slows both alike. A benchmark, not
+Reads alternate between the two sides (R each, from the page cache); the
+medians and the fastest reads are compared (on a busy machine the fastest
+are the steadier figure: the others wait for the CPU). A benchmark, not
 a test: timing is no pass/fail criterion on a shared machine (the exit code
 is 0 whatever the ratio).
 """
@@ -47,12 +48,16 @@ def main() -> int:
             assert data.shape == (a.size, a.size)
             del data
     cpp, py = statistics.median(t_cpp), statistics.median(t_py)
+    cpp_min, py_min = min(t_cpp), min(t_py)
     mb = a.size * a.size * 4 / 1e6
     figures = {
         "map_px": a.size,
         "cpp_read_s": cpp,
         "python_read_s": py,
         "python_vs_cpp": py / cpp,
+        "cpp_read_min_s": cpp_min,
+        "python_read_min_s": py_min,
+        "python_vs_cpp_min": py_min / cpp_min,
         "cpp_MBps": mb / cpp,
         "python_MBps": mb / py,
         "within_10_percent": py <= 1.10 * cpp,
@@ -60,10 +65,10 @@ def main() -> int:
     if a.json:
         print(json.dumps(figures, indent=2))
     else:
-        print(f"{a.size} x {a.size} .gsf ({mb:.0f} MB of samples), median of {a.repeats}:\n"
-              f"  C++ load_surface       {1e3 * cpp:8.2f} ms ({mb / cpp:6.0f} MB/s)\n"
-              f"  Python read_scan+.data {1e3 * py:8.2f} ms ({mb / py:6.0f} MB/s)\n"
-              f"  Python / C++ = {py / cpp:.3f} (goal <= 1.10)")
+        print(f"{a.size} x {a.size} .gsf ({mb:.0f} MB of samples), {a.repeats} reads each, median (fastest):\n"
+              f"  C++ load_surface       {1e3 * cpp:8.2f} ms ({1e3 * cpp_min:.2f} ms, {mb / cpp:6.0f} MB/s)\n"
+              f"  Python read_scan+.data {1e3 * py:8.2f} ms ({1e3 * py_min:.2f} ms, {mb / py:6.0f} MB/s)\n"
+              f"  Python / C++ = {py / cpp:.3f} ({py_min / cpp_min:.3f}) (goal <= 1.10)")
     return 0
 
 

@@ -43,6 +43,7 @@ PYBIND11_MODULE(_telenano, m) {
   m.doc() =
       "telenano's C++ library: AFM scans, contact mechanics, the cantilever, the experiments, recordings, "
       "the simulated AFM and scripted teleoperation runs (docs/python.md)";
+  m.attr("__version__") = TELENANO_VERSION;  // the project's version (CMakeLists.txt)
   // A damaged file or a file in another format: a ValueError (the content
   // is wrong), not an OSError. One reference kept for the process's life.
   static PyObject* format_error = PyErr_NewExceptionWithDoc(

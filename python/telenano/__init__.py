@@ -10,6 +10,7 @@ from ._telenano import (
     FormatError,
     Recording,
     Scan,
+    __version__,
     cantilever,
     contact_md,
     experiment_names,

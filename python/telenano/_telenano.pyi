@@ -1,6 +1,7 @@
 """Type stubs of telenano._telenano (the C++ library's bindings). SI units."""
 
 import os
+import pathlib
 from typing import Callable, Optional, Sequence, Union
 
 import numpy as np
@@ -8,6 +9,8 @@ import numpy.typing as npt
 
 _Path = Union[str, os.PathLike]
 _Vec3 = tuple[float, float, float]
+
+__version__: str
 
 class FormatError(ValueError):
     """A file whose content is damaged or not in the expected format."""
@@ -162,7 +165,7 @@ class Recording:
     @staticmethod
     def sample_units() -> dict[str, str]: ...
     def events(self) -> list[dict[str, object]]: ...
-    def export_csv(self, out: _Path) -> str: ...
+    def export_csv(self, out: _Path) -> pathlib.Path: ...
     def export_hdf5(self, out: _Path) -> None: ...
 
 def read_recording(path: _Path) -> Recording: ...
@@ -205,3 +208,6 @@ def run(
     clearance: Optional[float] = None,
     progress: Optional[Callable[[float], None]] = None,
 ) -> dict[str, npt.NDArray[np.float64]]: ...
+
+def _time_read_scan(spec: str, repeats: int = 1) -> list[float]:
+    """Benchmark helper (python/bench): seconds of each C++ load_surface(spec)."""

@@ -112,6 +112,7 @@ def test_errors_map_to_python_exceptions(tmp_path, samples):
     with pytest.raises(telenano.FormatError, match="pyspm_bruker_data_header.002"):
         telenano.read_scan(str(damaged))
     assert issubclass(telenano.FormatError, ValueError)
+    assert telenano.__version__.count(".") == 2
     with pytest.raises(ValueError):
         telenano.read_scan("synthetic:tips,xres=0")
     with pytest.raises(ValueError):
