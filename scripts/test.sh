@@ -3,8 +3,10 @@
 #   1. the fresh-install check: on a fresh Debian 12 minbase (debootstrap, in
 #      a chroot) the packages install-deps.sh names are enough to build and
 #      run telenano (scripts/fresh-install-check.sh);
-#   2. release build with warnings as errors, all tests (ctest);
-#   3. ASan + UBSan build, all tests again;
+#   2. release build with warnings as errors, all tests (ctest; the Python
+#      API's pytest suite, python_api, included);
+#   3. ASan + UBSan build, all tests again (the C++ suites: the Python module
+#      is not built with the sanitizers, docs/python.md);
 #   4. the libFuzzer targets, each for a bounded time (FUZZ_SECONDS, default 20).
 # Usage (as root on Debian 12):  bash scripts/test.sh
 set -euo pipefail

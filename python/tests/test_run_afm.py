@@ -51,6 +51,32 @@ def test_afm_approach_jumps_in():
     r = afm.follow(np.column_stack([np.zeros(n), np.zeros(n), z]), 1e-4)
     assert r["contact"].max() == 1.0
     assert r["f_T_S_z"].max() > 0.0
-    assert afm.status["fault"] == "none" or afm.status["fault"]
+    assert afm.status["fault"] == "none"  # a 30 nm press stays below Fz_max
     reading = afm.step(1e-4)
     assert reading["in_contact"] and "f_T_S" in reading
+
+
+def test_step_loop_releases_the_gil():
+    # While Afm.follow steps in a thread, this thread wakes from its sleep
+    # and runs Python; were the GIL held through the loop, it would only
+    # resume once the loop had returned.
+    import threading
+    import time
+    afm = telenano.Afm(telenano.read_scan("synthetic:tips,xres=64,yres=64")[0])
+    n = 20000
+    setpoints = np.column_stack([np.zeros(n), np.zeros(n), np.linspace(0.0, -30e-9, n)])
+    times = {}
+
+    def work():
+        times["start"] = time.monotonic()
+        afm.follow(setpoints, 1e-4)
+        times["end"] = time.monotonic()
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    time.sleep(0.05)
+    woke = time.monotonic()
+    worker.join()
+    loop = times["end"] - times["start"]
+    assert loop > 0.2, "the loop is too short to tell"
+    assert woke < times["end"] - 0.1 * loop
