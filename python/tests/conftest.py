@@ -23,7 +23,10 @@ def samples_dir():
 def samples():
     d = samples_dir()
     if d is None:
-        pytest.skip("the AFM samples folder (../shared/afm-samples, TELENANO_SAMPLES) is absent")
+        why = "the AFM samples folder (../shared/afm-samples, TELENANO_SAMPLES) is absent"
+        if os.environ.get("CI"):  # as the C++ reader tests: a failure under CI, a skip elsewhere
+            pytest.fail(why)
+        pytest.skip(why)
     return d
 
 

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -78,6 +79,26 @@ TEST(Trace, TheCsvNamesItsColumnsAndKeepsEveryDigit) {
   for (std::size_t i = 0; i < want.size(); ++i) EXPECT_EQ(v[i], want[i]) << "column " << i;
   std::filesystem::remove(path);
   EXPECT_THROW(write_trace_csv({r}, "/nonexistent-dir/trace.csv"), FileError);
+}
+
+// The columns trace.csv and the Python API share: the object columns after
+// the plain ones, one value each.
+TEST(Trace, ColumnsAndValuesMatch) {
+  const auto& plain = trace_columns();
+  const auto& object = trace_columns(true);
+  ASSERT_EQ(plain.size(), 20u);
+  ASSERT_EQ(object.size(), 25u);
+  EXPECT_TRUE(std::equal(plain.begin(), plain.end(), object.begin()));
+  EXPECT_EQ(object.back(), "tip_fz_N");
+  TraceRow r;
+  r.t = 1.5;
+  r.contact = true;
+  r.f_truth_S = Vec3(0.0, 0.0, -2.0);
+  std::vector<double> v(object.size(), -99.0);
+  trace_values(r, true, v);
+  EXPECT_EQ(v[0], 1.5);
+  EXPECT_EQ(v[16], 1.0);  // contact
+  EXPECT_EQ(v.back(), -2.0);
 }
 
 }  // namespace

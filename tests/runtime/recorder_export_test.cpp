@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,34 @@ TEST(RecorderExport, CsvHasAHeaderAndOneRowPerTickAtFullPrecision) {
   EXPECT_EQ(e0, "0,0,7,2.5,\"say \"\"hi\"\"\"");
   std::filesystem::remove(out);
   std::filesystem::remove(events);
+}
+
+// The samples CSV's columns, which the Python API's Recording.samples() keys
+// too: one value each, integers exact.
+TEST(RecorderExport, SampleColumnsGiveOneValueEach) {
+  const auto& c = sample_columns();
+  ASSERT_EQ(c.size(), 2u + 7u * 3u + 2u + 5u);
+  EXPECT_EQ(c[0].name, "t");
+  EXPECT_EQ(c[1].name, "tick");
+  EXPECT_TRUE(c[1].integer);
+  EXPECT_EQ(c.back().name, "control_status");
+  LoopSample s;
+  s.t = 0.25;
+  s.tick = 123456789;
+  s.f_T_S = {1.0, 2.0, 3.0};
+  s.control_status = 2;
+  std::vector<double> v(c.size());
+  sample_values(s, v);
+  EXPECT_EQ(v[0], 0.25);
+  EXPECT_EQ(v[1], 123456789.0);
+  const auto at = [&](const char* name) {
+    for (std::size_t k = 0; k < c.size(); ++k)
+      if (c[k].name == name) return v[k];
+    ADD_FAILURE() << name;
+    return 0.0;
+  };
+  EXPECT_EQ(at("f_T_S_y"), 2.0);
+  EXPECT_EQ(at("control_status"), 2.0);
 }
 
 TEST(RecorderExport, ObjectStatesGoToTheirOwnCsvWithTheMaterialsName) {
