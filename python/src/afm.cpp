@@ -4,6 +4,8 @@
 // (runtime::stack_afm_parameters), the coarse stage over the channel's
 // highest pixel unless told where.
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -49,44 +51,64 @@ const std::vector<std::string> kFollowColumns{"t",       "p_ST_x",  "p_ST_y",   
 }  // namespace
 
 void bind_afm(py::module_& m) {
-  py::class_<Afm>(m, "Afm",
-                  "The simulated AFM (cantilever, MD contact, piezo stage, bridge sensor) over a channel in metres.")
-      .def(py::init([](const Channel& surface, std::optional<std::filesystem::path> config,
+  py::class_<Afm>(m, "SimulatedAfm",
+                  "The simulated AFM (cantilever, MD contact, piezo stage, bridge sensor) over a surface in metres, "
+                  "stepped by hand for scripted experiments without the real-time loop.")
+      .def(py::init([](const py::object& surface, const py::object& config, std::uint64_t seed,
                        std::optional<std::array<double, 3>> start, std::optional<double> clearance) {
              runtime::StackConfig c = config_for("touch-z", config).stack;
+             c.afm.seed = seed;
              if (clearance) c.start_clearance = *clearance;
              if (start) {
                c.start = runtime::StartPoint::kGiven;
                c.start_xyz = vec3_of(*start);
              }
-             Afm a{surface, nullptr, Vec3::Zero()};
-             a.start = runtime::stack_start(c, *surface.map);
-             a.afm = std::make_unique<slave::SimulatedAfm>(runtime::stack_afm_parameters(c, a.start), *surface.map);
+             Channel map;
+             if (py::isinstance<Channel>(surface)) {
+               map = surface.cast<Channel>();
+             } else {
+               c.surface = surface.cast<std::string>();
+               map.map = std::make_shared<const surface::HeightMap>(runtime::load_stack_scan(c));
+             }
+             Afm a{map, nullptr, Vec3::Zero()};
+             a.start = runtime::stack_start(c, *map.map);
+             a.afm = std::make_unique<slave::SimulatedAfm>(runtime::stack_afm_parameters(c, a.start), *map.map);
              return a;
            }),
-           py::arg("surface"), py::kw_only(), py::arg("config") = py::none(), py::arg("start") = py::none(),
-           py::arg("clearance") = py::none(),
-           "The instrument of `config` (an experiment TOML; default the paper's) over `surface`: the undeflected "
-           "tip `clearance` [m] above the highest pixel, or at `start` (x, y, z in S [m]).")
+           py::arg("surface") = "synthetic:tips", py::arg("config") = py::none(), py::arg("seed") = 1, py::kw_only(),
+           py::arg("start") = py::none(), py::arg("clearance") = py::none(),
+           "The instrument of `config` (an experiment TOML file or a dict of its sections; default the paper's) "
+           "over `surface` (a read_scan spec or a Channel, heights in m), noise seeded by `seed`: the undeflected "
+           "tip `clearance` [m] (default 20e-9) above the highest pixel, or at `start` (x, y, z in S [m]).")
       .def_property_readonly(
           "start", [](const Afm& a) { return vec(a.start); },
           "The surface point the tip starts over (or the given start) in S [m].")
       .def(
           "command",
-          [](Afm& a, const std::array<double, 3>& p_ST, bool hold) {
+          [](Afm& a, double x, double y, double z, bool hold) {
+            if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z)))
+              throw InvalidParameter("x, y, z", "(not finite)", "must be finite [m]");
             control::StageCommand cmd;
-            cmd.p_ST_ref = vec3_of(p_ST);
+            cmd.p_ST_ref = Vec3(x, y, z);
             cmd.hold = hold;
             a.afm->command(cmd);
           },
-          py::arg("p_ST"), py::arg("hold") = false, "The fine stage's setpoint in S [m] (relative to the start).")
+          py::arg("x"), py::arg("y"), py::arg("z"), py::arg("hold") = false,
+          "The fine stage's setpoint x, y, z in S [m] (relative to the start).")
       .def(
           "step",
           [](Afm& a, double dt) {
+            if (!(std::isfinite(dt) && dt > 0.0)) throw InvalidParameter("dt", dt, "must be finite and > 0 [s]");
             a.afm->step(dt);
-            return reading_dict(a.afm->reading());
           },
-          py::arg("dt"), "Advances the instrument by dt [s]; returns the sensors' reading.")
+          py::arg("dt"), "Advances the instrument by dt [s] towards the commanded setpoint.")
+      .def(
+          "reading", [](const Afm& a) { return reading_dict(a.afm->reading()); },
+          "The sensors' latest reading: t [s], sequence, p_ST, v_ST (x, y, z in S [m], [m/s]), bridge_voltage, "
+          "lateral_voltage [V], deflection, lateral_deflection [m], f_T_S (the estimated tip force [N]), in_contact.")
+      .def(
+          "reset", [](Afm& a) { a.afm->reset(); },
+          "Back to rest at the start: fresh contact state, the noise seed restarted, fault and counters cleared.")
       .def(
           "follow",
           [](Afm& a, const py::array_t<double, py::array::c_style | py::array::forcecast>& setpoints, double dt) {
@@ -126,7 +148,6 @@ void bind_afm(py::module_& m) {
           py::arg("setpoints"), py::arg("dt"),
           "Commands each setpoint row (x, y, z in S [m]) for one step of dt [s] (GIL released); returns arrays t, "
           "p_ST_*, f_T_S_*, deflection, contact and gap (the undeflected tip-sample separation, truth).")
-      .def_property_readonly("reading", [](const Afm& a) { return reading_dict(a.afm->reading()); })
       .def_property_readonly("status",
                              [](const Afm& a) {
                                const slave::SlaveStatus& s = a.afm->status();

@@ -32,6 +32,7 @@ void bind_experiment(py::module_& m);
 void bind_recording(py::module_& m);
 void bind_afm(py::module_& m);
 void bind_run(py::module_& m);
+void bind_imaging(py::module_& m);
 
 // A JSON document as Python objects: objects as dicts, arrays as lists.
 py::object to_python(const nlohmann::json& j);

@@ -2,7 +2,9 @@
 // and the fit of w and z0 to a measured pull-off and jump-in. Calls
 // telenano::physics (contact_report.hpp: the same documents as
 // `telenano contact md --json`).
+#include <cmath>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "bindings.hpp"
@@ -59,7 +61,53 @@ void bind_contact(py::module_& m) {
       py::arg("sample_poisson") = py::none(),
       "The exact Maugis-Dugdale pair in SI: the keys of `telenano contact md --json` (lambda, reduced_modulus, "
       "sigma0, h0, pull_off_force, jump_in_separation, jump_off_separation and the units).");
-  m.def(
+  py::module_ contact = m.def_submodule(
+      "contact",
+      "Contact mechanics: the nondimensional Maugis-Dugdale solution (as `telenano contact md --lambda`) "
+      "and the SI tip-sample pair's force curve.");
+  contact.def(
+      "md",
+      [](double lam, std::optional<double> load, std::optional<double> delta, std::optional<std::string> branch) {
+        if (load.has_value() == delta.has_value())
+          throw InvalidParameter("load", "", "give exactly one of load and delta (md_pull_off for the pull-off)");
+        if (branch && !delta) throw InvalidParameter("branch", *branch, "applies to delta only");
+        const std::string b = branch.value_or("retract");
+        if (b != "retract" && b != "approach") throw InvalidParameter("branch", b, "must be 'retract' or 'approach'");
+        std::optional<physics::MaugisDugdale> md;
+        with_arg_names({{"lambda", "lam"}}, [&] { md.emplace(lam); });
+        py::dict d;
+        if (load) {
+          const physics::MdBranchPoint p = with_arg_names({{"load", "load"}}, [&] { return md->solve_load(*load); });
+          d["A"] = p.A;
+          d["delta"] = p.delta;
+          d["m"] = p.m;
+          return d;
+        }
+        if (!std::isfinite(*delta)) throw InvalidParameter("delta", *delta, "must be a finite number");
+        // Retract starts attached (coming from contact), approach starts free.
+        physics::MdContactState state;
+        state.attached = b == "retract";
+        const auto p = md->force(*delta, state);
+        if (state.clamped_inputs) throw InvalidParameter("delta", *delta, "is beyond the model's range");
+        d["P"] = p.P;
+        d["A"] = p.A;
+        d["state"] = p.attached ? "attached" : "free";
+        return d;
+      },
+      py::arg("lam"), py::arg("load") = py::none(), py::arg("delta") = py::none(), py::arg("branch") = py::none(),
+      "The nondimensional Maugis-Dugdale contact of transition parameter `lam` (Johnson-Greenwood units): with "
+      "`load` P/(pi w R), {A, delta, m} (load control); with `delta`, {P, A, state} on `branch` 'retract' (default, "
+      "starts attached) or 'approach'. The keys of `telenano contact md --lambda L --load|--delta --json`.");
+  contact.def(
+      "md_pull_off",
+      [](double lam) {
+        return to_python(with_arg_names(
+            {{"lambda", "lam"}}, [&] { return physics::md_points_report(physics::MaugisDugdale(lam).points()); }));
+      },
+      py::arg("lam"),
+      "The characteristic points of one lambda, nondimensional: pull-off P_c, A_c under load control, jump-off "
+      "delta_off, P_off under displacement control... (`telenano contact md --lambda L --pull-off --json`).");
+  contact.def(
       "force_curve",
       [](double radius, double youngs, double poisson, double work, std::optional<double> z0,
          std::optional<double> sigma0, std::optional<double> sample_youngs, std::optional<double> sample_poisson,
@@ -92,15 +140,6 @@ void bind_contact(py::module_& m) {
       py::arg("sample_poisson") = py::none(), py::arg("start") = 2e-9, py::arg("end") = -1e-9, py::arg("points") = 2001,
       "The rigid approach-retract curve (contact md --sweep): arrays separation_m, force_N, contact_radius_m, "
       "attached, approach (1 on the approach leg), and its summary (the --sweep JSON's curve keys).");
-  m.def(
-      "md_points",
-      [](double lambda) {
-        return to_python(with_arg_names({{"lambda", "lambda_"}}, [&] {
-          return physics::md_points_report(physics::MaugisDugdale(lambda).points());
-        }));
-      },
-      py::arg("lambda_"),
-      "The nondimensional characteristic points of one lambda (contact md --lambda L --pull-off --json).");
   m.def(
       "fit_adhesion",
       [](double pull_off_force, double jump_in_separation, double radius, double youngs, double poisson,

@@ -71,4 +71,5 @@ PYBIND11_MODULE(_telenano, m) {
   python::bind_recording(m);
   python::bind_afm(m);
   python::bind_run(m);
+  python::bind_imaging(m);
 }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "bindings.hpp"
@@ -16,7 +17,12 @@ namespace telenano::python {
 // Must be destroyed with the GIL held (it holds `callback`).
 experiment::Progress python_progress(py::object callback);
 
-// The experiment's defaults (experiment::default_config), with `config`'s TOML over them.
-experiment::ExperimentConfig config_for(std::string_view name, const std::optional<std::filesystem::path>& config);
+// The experiment's defaults (experiment::default_config), with `config` over
+// them: None, a TOML file's path, or a dict of TOML sections (serialised to
+// TOML text and parsed by experiment::parse_config). Needs the GIL.
+experiment::ExperimentConfig config_for(std::string_view name, const py::object& config);
+
+// A dict of TOML sections {"control": {"alpha_f": 4e6}, ...} as TOML text.
+std::string toml_text(const py::dict& config);
 
 }  // namespace telenano::python

@@ -19,6 +19,25 @@ struct Recording {
   std::shared_ptr<const runtime::Recording> rec;
 };
 
+Recording open_recording(const std::filesystem::path& path) {
+  std::shared_ptr<runtime::Recording> rec;
+  {
+    py::gil_scoped_release release;
+    rec = std::make_shared<runtime::Recording>(runtime::read_recording(path));
+  }
+  return Recording{std::move(rec)};
+}
+
+std::vector<std::string> sample_column_names();
+
+py::dict samples_dict(const runtime::Recording& rec) {
+  const auto& samples = rec.samples;
+  const std::size_t cols = runtime::sample_columns().size();
+  const auto table = rows_array(samples.size(), cols,
+                                [&](std::size_t i, std::span<double> row) { runtime::sample_values(samples[i], row); });
+  return columns_dict(table, sample_column_names());
+}
+
 std::vector<std::string> sample_column_names() {
   std::vector<std::string> names;
   for (const runtime::SampleColumn& c : runtime::sample_columns()) names.push_back(c.name);
@@ -28,7 +47,11 @@ std::vector<std::string> sample_column_names() {
 }  // namespace
 
 void bind_recording(py::module_& m) {
-  py::class_<Recording>(m, "Recording", "A session file read back (runtime::read_recording); immutable.")
+  py::class_<Recording>(m, "Recording",
+                        "A session file read back (runtime::read_recording) with its header, events and exports; "
+                        "immutable. read_recording(path) gives its samples alone.")
+      .def(py::init(&open_recording), py::arg("path"),
+           "Reads a session file (OSError when unreadable, telenano.FormatError when not a session).")
       .def_property_readonly("version", [](const Recording& r) { return r.rec->version; })
       .def_property_readonly(
           "sample_rate", [](const Recording& r) { return r.rec->sample_rate; }, "[Hz]")
@@ -40,15 +63,7 @@ void bind_recording(py::module_& m) {
       .def_property_readonly("tail_reason", [](const Recording& r) { return r.rec->tail_reason; })
       .def("__len__", [](const Recording& r) { return r.rec->samples.size(); })
       .def(
-          "samples",
-          [](const Recording& r) {
-            const auto& samples = r.rec->samples;
-            const std::size_t cols = runtime::sample_columns().size();
-            const auto table = rows_array(samples.size(), cols, [&](std::size_t i, std::span<double> row) {
-              runtime::sample_values(samples[i], row);
-            });
-            return columns_dict(table, sample_column_names());
-          },
+          "samples", [](const Recording& r) { return samples_dict(*r.rec); },
           "The samples as float64 arrays keyed by the samples CSV's column names (t, tick, p_DM_x, ..., "
           "control_status), as `telenano export --csv` writes them.")
       .def_static(
@@ -96,16 +111,11 @@ void bind_recording(py::module_& m) {
                " samples, " + std::to_string(r.rec->events.size()) + " events>";
       });
   m.def(
-      "read_recording",
-      [](const std::filesystem::path& path) {
-        std::shared_ptr<runtime::Recording> rec;
-        {
-          py::gil_scoped_release release;
-          rec = std::make_shared<runtime::Recording>(runtime::read_recording(path));
-        }
-        return Recording{std::move(rec)};
-      },
-      py::arg("path"), "Reads a session file (OSError when unreadable, telenano.FormatError when not a session).");
+      "read_recording", [](const std::filesystem::path& path) { return samples_dict(*open_recording(path).rec); },
+      py::arg("path"),
+      "Reads a session file's samples: a dict of float64 arrays keyed by the columns of `telenano export --csv` "
+      "(t [s], tick, p_DM_x [m], ..., control_status). OSError when unreadable, telenano.FormatError when not a "
+      "session. Recording(path) gives the header and the events too.");
 }
 
 }  // namespace telenano::python

@@ -45,16 +45,16 @@ std::vector<master::Waypoint> waypoints_of(const py::object& trajectory) {
 void bind_run(py::module_& m) {
   m.def(
       "run",
-      [](const py::object& trajectory, std::optional<std::string> surface, std::optional<std::filesystem::path> config,
+      [](const py::object& trajectory, const py::object& config, std::optional<std::string> surface,
          std::optional<std::filesystem::path> out, std::optional<double> rate_hz, std::optional<std::uint64_t> seed,
          std::optional<double> position_scale, std::optional<double> force_scale, std::optional<double> clearance,
          py::object progress) {
         std::vector<master::Waypoint> waypoints = waypoints_of(trajectory);
         std::vector<experiment::TraceRow> trace;
+        runtime::StackConfig c = config_for("touch-z", config).stack;
         {
           const experiment::Progress report = python_progress(std::move(progress));
           py::gil_scoped_release release;
-          runtime::StackConfig c = config_for("touch-z", config).stack;
           if (surface) c.surface = *surface;
           if (rate_hz) c.session.rate_hz = *rate_hz;
           if (seed) c.afm.seed = *seed;
@@ -70,7 +70,7 @@ void bind_run(py::module_& m) {
         });
         return columns_dict(table, names);
       },
-      py::arg("trajectory"), py::kw_only(), py::arg("surface") = py::none(), py::arg("config") = py::none(),
+      py::arg("trajectory"), py::arg("config") = py::none(), py::kw_only(), py::arg("surface") = py::none(),
       py::arg("out") = py::none(), py::arg("rate_hz") = py::none(), py::arg("seed") = py::none(),
       py::arg("position_scale") = py::none(), py::arg("force_scale") = py::none(), py::arg("clearance") = py::none(),
       py::arg("progress") = py::none(),
@@ -78,8 +78,10 @@ void bind_run(py::module_& m) {
       "`trajectory` (rows t [s], x, y, z [m] in the device frame D, optional buttons; or a CSV file "
       "t,x,y,z[,buttons]), "
       "deterministically, tick by tick. Returns trace.csv's columns as arrays (t_s, master_*_m, slave_*_m, "
-      "deflection_m, fx_N.., hand_f*_N, gap_m, base_height_m, contact, fed_f*_N). `config`: an experiment TOML "
-      "(configs/paper.toml's keys); `out`: a folder for session.tnrec and trace.csv.");
+      "deflection_m, fx_N.., hand_f*_N, gap_m, base_height_m, contact, fed_f*_N). `config`: an experiment TOML file or "
+      "a dict "
+      "of its sections (configs/paper.toml's keys); releases the GIL; `out`: a folder for session.tnrec and "
+      "trace.csv.");
 }
 
 }  // namespace telenano::python

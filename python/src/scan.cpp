@@ -1,7 +1,9 @@
 // Scans: reading any supported file or synthetic spec, the channels as
 // read-only numpy views, processing (each returns a new channel) and the
 // .gsf / .gwy writers. All of it calls telenano::surface.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -58,7 +60,10 @@ Channel channel_from_array(const py::array_t<double, py::array::c_style | py::ar
     throw InvalidParameter("data", static_cast<double>(m.xres * m.yres), "has more pixels than 2^28");
   m.data.resize(m.xres * m.yres);
   const double* p = data.data();
-  for (std::size_t i = 0; i < m.data.size(); ++i) m.data[i] = static_cast<surface::Sample>(p[i]);
+  for (std::size_t i = 0; i < m.data.size(); ++i) {
+    if (!std::isfinite(p[i])) throw InvalidParameter("data", p[i], "must hold finite heights (no NaN or inf)");
+    m.data[i] = static_cast<surface::Sample>(p[i]);
+  }
   m.validate("data");
   return own(std::move(m));
 }
@@ -221,7 +226,44 @@ void bind_scan(py::module_& m) {
         py::gil_scoped_release release;
         surface::write_gsf_file(path, *c.map);
       },
-      py::arg("path"), py::arg("channel"), "Writes one channel as a Gwyddion Simple Field (.gsf).");
+      py::arg("path"), py::arg("data"), "Writes a Channel as a Gwyddion Simple Field (.gsf).");
+  m.def(
+      "write_gsf",
+      [](const std::filesystem::path& path, const py::array_t<double, py::array::c_style | py::array::forcecast>& data,
+         double xreal, double yreal, const std::string& title, const std::string& z_unit) {
+        const Channel c = channel_from_array(data, xreal, yreal, title, z_unit, "m", 0);
+        py::gil_scoped_release release;
+        surface::write_gsf_file(path, *c.map);
+      },
+      py::arg("path"), py::arg("data"), py::arg("xreal"), py::arg("yreal"), py::arg("title") = "",
+      py::arg("z_unit") = "m",
+      "Writes a 2-D array of heights [z_unit] (row 0 the top row, any float dtype, stored as float32) over "
+      "xreal x yreal [m] as a Gwyddion Simple Field (.gsf). ValueError for NaN or inf samples, OSError when the file "
+      "cannot be written.");
+  m.def(
+      "level",
+      [](const py::array_t<double, py::array::c_style | py::array::forcecast>& data, const std::string& method) {
+        if (method != "plane" && method != "lines")
+          throw InvalidParameter("method", method, "must be 'plane' or 'lines'");
+        if (data.ndim() != 2) throw InvalidParameter("data", static_cast<double>(data.ndim()), "must be a 2-D array");
+        // One unit per pixel: the levelled heights do not depend on the pixel size.
+        const Channel c = channel_from_array(data, static_cast<double>(data.shape(1)),
+                                             static_cast<double>(data.shape(0)), "", "m", "m", 0);
+        surface::HeightMap map = *c.map;
+        {
+          py::gil_scoped_release release;
+          if (method == "plane")
+            surface::level_plane(map);
+          else
+            surface::flatten_lines(map, surface::LineMethod::kMedian);
+        }
+        py::array_t<float> out({static_cast<py::ssize_t>(map.yres), static_cast<py::ssize_t>(map.xres)});
+        std::copy(map.data.begin(), map.data.end(), out.mutable_data());
+        return out;
+      },
+      py::arg("data"), py::arg("method") = "plane",
+      "A levelled copy (float32) of a 2-D array of heights: 'plane' subtracts the least-squares plane "
+      "(Gwyddion's plane level), 'lines' each row's median (align rows). ValueError for another method or NaN.");
   m.def(
       "write_gwy",
       [](const std::filesystem::path& path, py::object channels) {
