@@ -22,7 +22,8 @@ def convert(src: pathlib.Path, out: pathlib.Path) -> list[pathlib.Path]:
         if ch.z_unit != "m":  # phase, current...: not a height
             continue
         dst = out / f"{src.name}.ch{ch.id}.gsf"  # the whole name: a.007 and a.gwy may both be there
-        telenano.write_gsf(dst, ch.level_plane())
+        levelled = telenano.level(ch.data, method="plane")
+        telenano.write_gsf(dst, levelled, ch.xreal, ch.yreal, title=ch.title, z_unit=ch.z_unit)
         written.append(dst)
     return written
 

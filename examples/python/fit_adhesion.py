@@ -42,7 +42,7 @@ def main(argv: list[str]) -> int:
         truth = None
     else:
         truth = dict(work_of_adhesion=0.48, z0=0.3e-9)
-        curve = telenano.force_curve(**TIP, **truth, start=1e-9, end=-0.5e-9, points=20001)
+        curve = telenano.contact.force_curve(**TIP, **truth, start=1e-9, end=-0.5e-9, points=20001)
         pull_off = float(curve["force_N"][curve["approach"] == 0].min())
         attached = curve["separation_m"][(curve["approach"] == 1) & (curve["attached"] == 1)]
         jump_in = float(attached[0])

@@ -23,7 +23,7 @@ def test_run_ticks_the_pipeline_deterministically(tmp_path):
     assert a["fz_N"].min() < -50e-9  # the pull-off
     assert seen[-1] == 1.0
     assert (tmp_path / "session.tnrec").exists()
-    assert len(telenano.read_recording(tmp_path / "session.tnrec")) == 2501
+    assert len(telenano.read_recording(tmp_path / "session.tnrec")["t"]) == 2501
 
 
 def test_run_takes_a_csv_trajectory(tmp_path):
@@ -44,7 +44,7 @@ def test_run_errors():
 
 def test_afm_approach_jumps_in():
     ch = telenano.read_scan("synthetic:tips,xres=64,yres=64")[0]
-    afm = telenano.Afm(ch)
+    afm = telenano.SimulatedAfm(ch)
     assert afm.kz > 0
     n = 4000
     z = np.linspace(0.0, -30e-9, n)  # the fine stage down 30 nm from 20 nm above the apex
@@ -52,17 +52,57 @@ def test_afm_approach_jumps_in():
     assert r["contact"].max() == 1.0
     assert r["f_T_S_z"].max() > 0.0
     assert afm.status["fault"] == "none"  # a 30 nm press stays below Fz_max
-    reading = afm.step(1e-4)
+    assert afm.step(1e-4) is None
+    reading = afm.reading()
     assert reading["in_contact"] and "f_T_S" in reading
 
 
+def test_simulated_afm_commands_steps_and_resets():
+    afm = telenano.SimulatedAfm()  # synthetic:tips, the paper's instrument, seed 1
+    same = telenano.SimulatedAfm("synthetic:tips", None, 1)
+    other = telenano.SimulatedAfm(seed=2)
+
+    def press(a):
+        out = []
+        for i in range(400):
+            a.command(0.0, 0.0, -30e-9 * i / 400)
+            a.step(1e-4)
+            out.append(a.reading()["deflection"])
+        return out
+
+    first = press(afm)
+    assert first == press(same)  # deterministic
+    assert first != press(other)  # another noise seed
+    assert afm.reading()["in_contact"]
+    afm.reset()
+    assert press(afm) == first  # reset restarts the run and its seed
+    with pytest.raises(ValueError, match="dt"):
+        afm.step(-1.0)
+    with pytest.raises(ValueError):
+        afm.command(float("nan"), 0.0, 0.0)
+    with pytest.raises(OSError):
+        telenano.SimulatedAfm("/nonexistent/scan.gsf")
+    cfg = telenano.SimulatedAfm(config={"cantilever": {"kz": 0.5}})
+    assert cfg.kz == pytest.approx(0.5)
+
+
+def test_run_takes_config_positionally_as_a_dict(tmp_path):
+    toml = tmp_path / "c.toml"
+    toml.write_text("[control]\nalpha_f = 4e6\n")
+    a = telenano.run(TOUCH, toml)
+    b = telenano.run(TOUCH, {"control": {"alpha_f": 4e6}})
+    c = telenano.run(TOUCH)
+    assert all(np.array_equal(a[k], b[k]) for k in a)
+    assert not np.array_equal(a["hand_fz_N"], c["hand_fz_N"])
+
+
 def test_step_loop_releases_the_gil():
-    # While Afm.follow steps in a thread, this thread wakes from its sleep
+    # While SimulatedAfm.follow steps in a thread, this thread wakes from its sleep
     # and runs Python; were the GIL held through the loop, it would only
     # resume once the loop had returned.
     import threading
     import time
-    afm = telenano.Afm(telenano.read_scan("synthetic:tips,xres=64,yres=64")[0])
+    afm = telenano.SimulatedAfm(telenano.read_scan("synthetic:tips,xres=64,yres=64")[0])
     n = 20000
     setpoints = np.column_stack([np.zeros(n), np.zeros(n), np.linspace(0.0, -30e-9, n)])
     times = {}

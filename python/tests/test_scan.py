@@ -140,3 +140,43 @@ def test_read_scan_does_not_leak(tmp_path):
     gc.collect()
     growth = rss_bytes() - before
     assert growth < 64 * scan_bytes, f"RSS grew by {growth / 2**20:.1f} MiB over 1000 reads"
+
+
+def test_write_gsf_takes_an_array(tmp_path):
+    z = np.arange(12, dtype=np.float64).reshape(3, 4) * 1e-9
+    telenano.write_gsf(tmp_path / "a.gsf", z, 4e-6, 3e-6, title="Topo", z_unit="m")
+    back = telenano.read_scan(str(tmp_path / "a.gsf"))[0]
+    assert back.title == "Topo" and back.z_unit == "m" and back.shape == (3, 4)
+    assert back.xreal == 4e-6 and back.yreal == 3e-6
+    assert np.array_equal(back.data, z.astype(np.float32))
+    telenano.write_gsf(tmp_path / "b.gsf", z.astype(np.float32), xreal=1e-6, yreal=1e-6)
+    assert np.array_equal(telenano.read_scan(str(tmp_path / "b.gsf"))[0].data, z.astype(np.float32))
+    for bad in (np.nan, np.inf):
+        z2 = z.copy()
+        z2[1, 1] = bad
+        with pytest.raises(ValueError, match="data"):
+            telenano.write_gsf(tmp_path / "c.gsf", z2, 1e-6, 1e-6)
+    with pytest.raises(ValueError, match="data"):
+        telenano.write_gsf(tmp_path / "c.gsf", np.zeros(4), 1e-6, 1e-6)
+    with pytest.raises(ValueError, match="xreal"):
+        telenano.write_gsf(tmp_path / "c.gsf", z, -1.0, 1e-6)
+    with pytest.raises(OSError):
+        telenano.write_gsf(tmp_path / "no" / "dir" / "c.gsf", z, 1e-6, 1e-6)
+
+
+def test_level_is_the_channel_levelling():
+    c = telenano.read_scan("synthetic:tips,xres=32,yres=32")[0]
+    plane = telenano.level(c.data)
+    assert plane.shape == (32, 32) and plane.dtype == np.float32
+    assert np.allclose(plane, c.level_plane().data, atol=1e-15)
+    lines = telenano.level(c.data, method="lines")
+    assert np.array_equal(lines, c.flatten_lines("median").data)
+    yy, xx = np.mgrid[0:8, 0:10]
+    tilted = 1e-9 * (3.0 + 0.5 * xx - 0.25 * yy)
+    assert np.abs(telenano.level(tilted)).max() < 1e-15
+    with pytest.raises(ValueError, match="method"):
+        telenano.level(c.data, method="sphere")
+    with pytest.raises(ValueError, match="data"):
+        telenano.level(np.zeros(5))
+    with pytest.raises(ValueError, match="data"):
+        telenano.level(np.array([[0.0, np.nan], [0.0, 0.0]]))
