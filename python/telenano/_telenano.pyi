@@ -2,13 +2,16 @@
 
 import os
 import pathlib
-from typing import Callable, Optional, Sequence, Union
+from types import ModuleType
+from typing import Any, Callable, Mapping, Optional, Sequence, Union, overload
 
 import numpy as np
 import numpy.typing as npt
 
 _Path = Union[str, os.PathLike]
 _Vec3 = tuple[float, float, float]
+# An experiment configuration: a TOML file's path or a dict of its sections.
+_Config = Union[_Path, Mapping[str, Any]]
 
 __version__: str
 
@@ -79,7 +82,13 @@ class Scan:
     def __getitem__(self, index: int) -> Channel: ...
 
 def read_scan(spec: _Path) -> Scan: ...
-def write_gsf(path: _Path, channel: Channel) -> None: ...
+@overload
+def write_gsf(
+    path: _Path, data: npt.ArrayLike, xreal: float, yreal: float, title: str = "", z_unit: str = "m"
+) -> None: ...
+@overload
+def write_gsf(path: _Path, data: Channel) -> None: ...
+def level(data: npt.ArrayLike, method: str = "plane") -> npt.NDArray[np.float32]: ...
 def write_gwy(path: _Path, channels: Union[Scan, Channel, Sequence[Channel]]) -> None: ...
 def contact_md(
     radius: float,
@@ -92,21 +101,6 @@ def contact_md(
     sample_youngs_modulus: Optional[float] = None,
     sample_poisson: Optional[float] = None,
 ) -> dict[str, float]: ...
-def force_curve(
-    radius: float,
-    youngs_modulus: float,
-    poisson: float,
-    work_of_adhesion: float,
-    *,
-    z0: Optional[float] = None,
-    sigma0: Optional[float] = None,
-    sample_youngs_modulus: Optional[float] = None,
-    sample_poisson: Optional[float] = None,
-    start: float = 2e-9,
-    end: float = -1e-9,
-    points: int = 2001,
-) -> dict[str, object]: ...
-def md_points(lambda_: float) -> dict[str, float]: ...
 def fit_adhesion(
     pull_off_force: float,
     jump_in_separation: float,
@@ -135,15 +129,16 @@ def cantilever(
 def experiment_names() -> list[str]: ...
 def run_experiment(
     name: str,
-    out: _Path,
+    config: Optional[_Config] = None,
+    out: Optional[_Path] = None,
     *,
-    config: Optional[_Path] = None,
     progress: Optional[Callable[[float], None]] = None,
 ) -> dict[str, object]: ...
 
 class Recording:
     """A session file read back."""
 
+    def __init__(self, path: _Path) -> None: ...
     @property
     def version(self) -> int: ...
     @property
@@ -168,26 +163,27 @@ class Recording:
     def export_csv(self, out: _Path) -> pathlib.Path: ...
     def export_hdf5(self, out: _Path) -> None: ...
 
-def read_recording(path: _Path) -> Recording: ...
+def read_recording(path: _Path) -> dict[str, npt.NDArray[np.float64]]: ...
 
-class Afm:
-    """The simulated AFM over a channel in metres."""
+class SimulatedAfm:
+    """The simulated AFM over a surface in metres, stepped by hand."""
 
     def __init__(
         self,
-        surface: Channel,
+        surface: Union[str, Channel] = "synthetic:tips",
+        config: Optional[_Config] = None,
+        seed: int = 1,
         *,
-        config: Optional[_Path] = None,
         start: Optional[_Vec3] = None,
         clearance: Optional[float] = None,
     ) -> None: ...
     @property
     def start(self) -> _Vec3: ...
-    def command(self, p_ST: _Vec3, hold: bool = False) -> None: ...
-    def step(self, dt: float) -> dict[str, object]: ...
-    def follow(self, setpoints: npt.ArrayLike, dt: float) -> dict[str, npt.NDArray[np.float64]]: ...
-    @property
+    def command(self, x: float, y: float, z: float, hold: bool = False) -> None: ...
+    def step(self, dt: float) -> None: ...
     def reading(self) -> dict[str, object]: ...
+    def reset(self) -> None: ...
+    def follow(self, setpoints: npt.ArrayLike, dt: float) -> dict[str, npt.NDArray[np.float64]]: ...
     @property
     def status(self) -> dict[str, object]: ...
     @property
@@ -197,9 +193,9 @@ class Afm:
 
 def run(
     trajectory: Union[npt.ArrayLike, _Path],
+    config: Optional[_Config] = None,
     *,
     surface: Optional[str] = None,
-    config: Optional[_Path] = None,
     out: Optional[_Path] = None,
     rate_hz: Optional[float] = None,
     seed: Optional[int] = None,
@@ -208,6 +204,70 @@ def run(
     clearance: Optional[float] = None,
     progress: Optional[Callable[[float], None]] = None,
 ) -> dict[str, npt.NDArray[np.float64]]: ...
+
+def detect_objects(
+    scan: Union[_Path, Channel],
+    *,
+    channel: Optional[int] = None,
+    level: str = "plane",
+    min_height: Optional[float] = None,
+) -> dict[str, Any]: ...
+def estimate_tip(
+    scan: Union[_Path, Channel],
+    *,
+    channel: Optional[int] = None,
+    tip_px: int = 21,
+    threshold: Optional[float] = None,
+    out: Optional[_Path] = None,
+) -> dict[str, Any]: ...
+def scan(
+    surface: Union[_Path, Channel],
+    out: Optional[_Path] = None,
+    *,
+    channel: Optional[int] = None,
+    objects: Optional[_Path] = None,
+    window: Optional[tuple[float, float, float, float]] = None,
+    px: Union[int, tuple[int, int]] = 256,
+    tip: Optional[_Path] = None,
+    tip_radius: float = 10e-9,
+    tip_half_angle: float = 20.0,
+    mode: str = "contact",
+    setpoint: float = 0.0,
+    line_rate: float = 1.0,
+    bandwidth: float = 0.0,
+    proportional_gain: float = 0.2,
+    sample_rate: float = 10e3,
+    xy_bandwidth: float = 100.0,
+    open_loop: bool = False,
+    drift: Optional[_Vec3] = None,
+    config: Optional[_Config] = None,
+    seed: int = 1,
+) -> dict[str, Any]: ...
+
+class _ContactModule(ModuleType):
+    @staticmethod
+    def md(
+        lam: float, load: Optional[float] = None, delta: Optional[float] = None, branch: Optional[str] = None
+    ) -> dict[str, Union[float, str]]: ...
+    @staticmethod
+    def md_pull_off(lam: float) -> dict[str, float]: ...
+    @staticmethod
+    def force_curve(
+        radius: float,
+        youngs_modulus: float,
+        poisson: float,
+        work_of_adhesion: float,
+        *,
+        z0: Optional[float] = None,
+        sigma0: Optional[float] = None,
+        sample_youngs_modulus: Optional[float] = None,
+        sample_poisson: Optional[float] = None,
+        start: float = 2e-9,
+        end: float = -1e-9,
+        points: int = 2001,
+    ) -> dict[str, object]: ...
+
+contact: _ContactModule
 
 def _time_read_scan(spec: str, repeats: int = 1) -> list[float]:
     """Benchmark helper (python/bench): seconds of each C++ load_surface(spec)."""

@@ -180,3 +180,22 @@ def test_level_is_the_channel_levelling():
         telenano.level(np.zeros(5))
     with pytest.raises(ValueError, match="data"):
         telenano.level(np.array([[0.0, np.nan], [0.0, 0.0]]))
+
+
+def test_stubs_name_the_public_api():
+    import ast
+    import inspect
+    import pathlib
+    stub = pathlib.Path(telenano.__file__).with_name("_telenano.pyi")
+    tree = ast.parse(stub.read_text())
+    names = {n.name for n in tree.body if isinstance(n, (ast.FunctionDef, ast.ClassDef))}
+    names |= {n.target.id for n in tree.body if isinstance(n, ast.AnnAssign)}
+    for name in telenano.__all__:
+        assert name in names, name
+    contact = next(n for n in tree.body if isinstance(n, ast.ClassDef) and n.name == "_ContactModule")
+    assert {f.name for f in contact.body} == {"md", "md_pull_off", "force_curve"}
+    for f in ("md", "md_pull_off", "force_curve"):
+        assert callable(getattr(telenano.contact, f))
+    # The signatures' first arguments as the docstrings give them.
+    assert "lam" in telenano.contact.md.__doc__ and "load" in telenano.contact.md.__doc__
+    assert "[m]" in inspect.getdoc(telenano.write_gsf)
