@@ -194,7 +194,9 @@ void bind_scan(py::module_& m) {
 
   m.def(
       "read_scan",
-      [](const std::string& spec) {
+      [](const py::object& path) {
+        const std::string spec =
+            py::isinstance<py::str>(path) ? path.cast<std::string>() : path.cast<std::filesystem::path>().string();
         std::shared_ptr<surface::SurfaceFile> f;
         {
           py::gil_scoped_release release;
@@ -202,8 +204,10 @@ void bind_scan(py::module_& m) {
         }
         return Scan{std::move(f)};
       },
-      py::arg("spec"),
-      "Reads a scan file in any supported format (detected by content) or generates `synthetic:NAME[,key=value]`. "
+      py::arg("path"),
+      "Reads a scan file in any supported format (detected by content: gwy, gsf, NanoScope, sxm, ASCII, PNG, or "
+      "through Gwyddion) or generates `synthetic:NAME[,key=value]`. Channel.data: float32 heights [z_unit, m for "
+      "topography] over xreal x yreal [m]. "
       "OSError when unreadable, telenano.FormatError when damaged, ValueError for bad options.");
   m.def(
       "_time_read_scan",

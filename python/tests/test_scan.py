@@ -199,3 +199,12 @@ def test_stubs_name_the_public_api():
     # The signatures' first arguments as the docstrings give them.
     assert "lam" in telenano.contact.md.__doc__ and "load" in telenano.contact.md.__doc__
     assert "[m]" in inspect.getdoc(telenano.write_gsf)
+
+
+def test_read_scan_takes_a_path_object(tmp_path):
+    z = np.ones((4, 5)) * 1e-9
+    telenano.write_gsf(tmp_path / "p.gsf", z, 1e-6, 1e-6)
+    s = telenano.read_scan(path=tmp_path / "p.gsf")
+    assert s.format == "gsf" and s.channels[0].shape == (4, 5)
+    assert not s.channels[0].data.flags.writeable
+    assert "path" in telenano.read_scan.__doc__ and "[m]" in telenano.read_scan.__doc__
