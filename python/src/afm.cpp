@@ -94,7 +94,8 @@ void bind_afm(py::module_& m) {
             a.afm->command(cmd);
           },
           py::arg("x"), py::arg("y"), py::arg("z"), py::arg("hold") = false,
-          "The fine stage's setpoint x, y, z in S [m] (relative to the start).")
+          "The stage setpoint p_ST: x, y, z of the tip in S [m], absolute (coarse + fine; at rest the tip is at "
+          "start + (0, 0, clearance), reading()[\"p_ST\"]).")
       .def(
           "step",
           [](Afm& a, double dt) {

@@ -47,7 +47,7 @@ def test_afm_approach_jumps_in():
     afm = telenano.SimulatedAfm(ch)
     assert afm.kz > 0
     n = 4000
-    z = np.linspace(0.0, -30e-9, n)  # the fine stage down 30 nm from 20 nm above the apex
+    z = np.linspace(0.0, -30e-9, n)  # the tip from 20 nm above the apex (z = 0) to 30 nm below it
     r = afm.follow(np.column_stack([np.zeros(n), np.zeros(n), z]), 1e-4)
     assert r["contact"].max() == 1.0
     assert r["f_T_S_z"].max() > 0.0
