@@ -19,7 +19,7 @@ file(GLOB _py_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_telenano MODULE NO_EXTRAS ${_py_src})
 target_link_libraries(_telenano PRIVATE telenano_options nlohmann_json::nlohmann_json telenano::core
                       telenano::physics telenano::surface telenano::slave telenano::runtime telenano::experiment
-                      telenano::objects telenano::imaging telenano::viewer)
+                      telenano::objects telenano::imaging telenano::viewer fmt::fmt)
 target_compile_definitions(_telenano PRIVATE TELENANO_VERSION="${PROJECT_VERSION}")
 # pybind11's own headers warn under our flags (-Wshadow, -Wold-style-cast): they are system headers here.
 target_include_directories(_telenano SYSTEM PRIVATE ${pybind11_INCLUDE_DIRS})

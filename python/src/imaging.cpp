@@ -11,6 +11,8 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "bindings.hpp"
 #include "progress.hpp"
 #include "telenano/experiment/config.hpp"
@@ -184,6 +186,7 @@ void bind_imaging(py::module_& m) {
         if (drift)
           for (std::size_t a = 0; a < 3; ++a) inst.stage.axes[a].drift_rate = (*drift)[a];
         const surface::HeightMap substrate = map_of(surface, channel);
+        const std::string where = name_of(surface);
         slave::ScanParameters p;
         p.mode = mode == "tapping" ? slave::ScanMode::kTapping : slave::ScanMode::kContact;
         p.setpoint = setpoint;
@@ -212,6 +215,29 @@ void bind_imaging(py::module_& m) {
           const surface::HeightMap world = imaging::world_image(substrate, scene, w, nx, ny, tip);
           r = slave::raster_scan(world, inst, p);
           wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          // The channels' metadata, as `telenano scan` writes it.
+          const std::vector<std::pair<std::string, std::string>> meta = {
+              {"telenano:scan_surface", where},
+              {"telenano:scan_objects", objects_file ? objects_file->string() : "none"},
+              {"telenano:scan_window_m", fmt::format("{:.17g},{:.17g},{:.17g},{:.17g}", w.x0, w.y0, w.width, w.height)},
+              {"telenano:scan_mode", mode},
+              {"telenano:scan_xy", open_loop ? "open loop" : fmt::format("closed loop, {:g} Hz", xy_bandwidth)},
+              {"telenano:scan_setpoint", p.mode == slave::ScanMode::kTapping
+                                             ? fmt::format("{:.6g} m amplitude", r.setpoint)
+                                             : fmt::format("{:.6g} m deflection", r.setpoint)},
+              {"telenano:scan_line_rate_hz", fmt::format("{:g}", line_rate)},
+              {"telenano:scan_loop_bandwidth_hz", fmt::format("{:g}", r.bandwidth)},
+              {"telenano:scan_loop_sample_rate_hz", fmt::format("{:g}", r.sample_rate)},
+              {"telenano:scan_tip",
+               tip_file ? tip_file->string()
+                        : fmt::format("sphere-capped cone, R {:g} m, half angle {:g} deg", tip_radius, tip_half_angle)},
+              {"telenano:scan_drift_m_per_s",
+               fmt::format("{:g},{:g},{:g}", inst.stage.axes[0].drift_rate, inst.stage.axes[1].drift_rate,
+                           inst.stage.axes[2].drift_rate)},
+              {"telenano:scan_seed", std::to_string(seed)},
+              {"telenano:scan_seconds_simulated", fmt::format("{:.6g}", r.seconds_simulated)},
+          };
+          for (surface::HeightMap& c : r.channels) c.metadata.insert(c.metadata.end(), meta.begin(), meta.end());
           if (out) {
             if (out->extension() == ".gwy") {
               surface::write_gwy_file(*out, r.channels);

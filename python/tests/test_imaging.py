@@ -68,6 +68,11 @@ def test_scan_matches_the_cli(tmp_path):
     assert np.array_equal(back[0].data, scan[0].data)
     cli_scan = telenano.read_scan(str(tmp_path / "cli.gwy"))
     assert np.array_equal(cli_scan[0].data, scan[0].data)  # deterministic: the same image
+    meta = scan[0].metadata
+    assert meta["telenano:scan_surface"] == TIPS and meta["telenano:scan_mode"] == "contact"
+    cli_meta = cli_scan[0].metadata
+    for k in ("telenano:scan_window_m", "telenano:scan_tip", "telenano:scan_seed", "telenano:scan_setpoint"):
+        assert meta[k] == cli_meta[k], k
 
 
 def test_scan_errors(tmp_path):
