@@ -68,11 +68,14 @@ void bind_afm(py::module_& m) {
                map = surface.cast<Channel>();
              } else {
                c.surface = surface.cast<std::string>();
-               map.map = std::make_shared<const surface::HeightMap>(runtime::load_stack_scan(c));
+               map.map = std::make_shared<const surface::HeightMap>(
+                   with_arg_names({{"start_clearance", "clearance"}}, [&] { return runtime::load_stack_scan(c); }));
              }
              Afm a{map, nullptr, Vec3::Zero()};
-             a.start = runtime::stack_start(c, *map.map);
-             a.afm = std::make_unique<slave::SimulatedAfm>(runtime::stack_afm_parameters(c, a.start), *map.map);
+             with_arg_names({{"start_clearance", "clearance"}}, [&] {
+               a.start = runtime::stack_start(c, *map.map);
+               a.afm = std::make_unique<slave::SimulatedAfm>(runtime::stack_afm_parameters(c, a.start), *map.map);
+             });
              return a;
            }),
            py::arg("surface") = "synthetic:tips", py::arg("config") = py::none(), py::arg("seed") = 1, py::kw_only(),

@@ -199,7 +199,10 @@ void bind_imaging(py::module_& m) {
         p.seed = seed;
         slave::ScanResult r;
         double wall = 0.0;
-        {
+        // The library names the CLI's flags; the arguments here are named without the dashes.
+        constexpr ArgName kScanNames[] = {
+            {"--line-rate", "line_rate"}, {"--px", "px"}, {"--setpoint", "setpoint"}, {"--window", "window"}};
+        with_arg_names(kScanNames, [&] {
           py::gil_scoped_release release;
           objects::Scene scene;
           if (objects_file) scene = objects::load_scene_on(*objects_file, substrate);
@@ -250,7 +253,7 @@ void bind_imaging(py::module_& m) {
               }
             }
           }
-        }
+        });
         nlohmann::json channels = nlohmann::json::array();
         for (const surface::HeightMap& c : r.channels) {
           std::string file;

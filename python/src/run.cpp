@@ -61,8 +61,10 @@ void bind_run(py::module_& m) {
           if (position_scale) c.position_scale = *position_scale;
           if (force_scale) c.force_scale = *force_scale;
           if (clearance) c.start_clearance = *clearance;
-          trace = experiment::run_scripted(std::move(c), std::move(waypoints), out.value_or(std::filesystem::path()),
-                                           report);
+          trace = with_arg_names({{"start_clearance", "clearance"}}, [&] {
+            return experiment::run_scripted(std::move(c), std::move(waypoints), out.value_or(std::filesystem::path()),
+                                            report);
+          });
         }
         const std::vector<std::string>& names = experiment::trace_columns();
         const auto table = rows_array(trace.size(), names.size(), [&](std::size_t i, std::span<double> r) {

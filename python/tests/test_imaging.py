@@ -82,3 +82,9 @@ def test_scan_errors(tmp_path):
         telenano.scan(TIPS, px=1)
     with pytest.raises(ValueError, match="out"):
         telenano.scan(TIPS, tmp_path / "a.png", px=8)
+    with pytest.raises(ValueError, match="^line_rate"):
+        telenano.scan(TIPS, px=8, line_rate=float("nan"))
+    with pytest.raises(ValueError, match="^window"):
+        telenano.scan(TIPS, px=8, window=(float("nan"), 0.0, 1e-6, 1e-6))
+    with pytest.raises(ValueError, match="drift"):
+        telenano.scan(TIPS, px=8, drift=(float("nan"), 0.0, 0.0))

@@ -82,6 +82,8 @@ def test_simulated_afm_commands_steps_and_resets():
         afm.command(float("nan"), 0.0, 0.0)
     with pytest.raises(OSError):
         telenano.SimulatedAfm("/nonexistent/scan.gsf")
+    with pytest.raises(ValueError, match="^clearance"):
+        telenano.SimulatedAfm(clearance=float("nan"))
     cfg = telenano.SimulatedAfm(config={"cantilever": {"kz": 0.5}})
     assert cfg.kz == pytest.approx(0.5)
 
