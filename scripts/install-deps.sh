@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages telenano needs. Run as root.
-#   install-deps.sh            what building and running the telenano command needs
+#   install-deps.sh            what building and running the telenano command and
+#                              `import telenano` (the Python API) need
 #   install-deps.sh --tests    plus what the test suite needs (GoogleTest and Google
 #                              Benchmark, clang for the fuzzers, clang-format for the
 #                              style check, gwyddion for the
@@ -22,6 +23,7 @@ build_pkgs=(
   cyclonedds-dev cyclonedds-tools     # master and slave stations over DDS (idlc is in -tools)
   libssl-dev                 # DDS Security: the keystore is made and checked with libcrypto
   libxml2-dev                # ... and its governance and permissions documents read as XML
+  pybind11-dev python3-dev python3-numpy   # the Python API (python/, `import telenano`)
 )
 test_pkgs=(
   libgtest-dev libbenchmark-dev   # the test suites and the benchmark programs
@@ -33,6 +35,7 @@ test_pkgs=(
   iproute2                   # network-namespace tests (ip, tc netem)
   iptables libnetfilter-queue-dev   # ... the same delay and loss in user space where the kernel has no netem
   debootstrap                # scripts/fresh-install-check.sh
+  python3-pytest python3-matplotlib   # the Python API's tests and its examples (matplotlib's Agg backend)
 )
 
 pkgs=("${build_pkgs[@]}")
