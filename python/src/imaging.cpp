@@ -20,6 +20,7 @@
 #include "telenano/imaging/tip_shape.hpp"
 #include "telenano/imaging/world_image.hpp"
 #include "telenano/objects/detect.hpp"
+#include "telenano/objects/detect_report.hpp"
 #include "telenano/objects/scene_file.hpp"
 #include "telenano/slave/raster_scan.hpp"
 #include "telenano/surface/load_surface.hpp"
@@ -84,19 +85,7 @@ void bind_imaging(py::module_& m) {
           py::gil_scoped_release release;
           d = objects::detect_particles(std::move(map), opts, where);
         }
-        nlohmann::json list = nlohmann::json::array();
-        for (std::size_t i = 0; i < d.particles.size(); ++i) {
-          const auto& p = d.particles[i];
-          list.push_back({{"id", i + 1},
-                          {"type", "sphere"},
-                          {"x", p.x},
-                          {"y", p.y},
-                          {"radius", p.radius},
-                          {"height", p.height},
-                          {"base_z", p.base_z},
-                          {"width", p.width}});
-        }
-        return to_python({{"count", d.particles.size()}, {"objects", list}});
+        return to_python(objects::detection_report(d));
       },
       py::arg("scan"), py::kw_only(), py::arg("channel") = py::none(), py::arg("level") = "plane",
       py::arg("min_height") = py::none(),

@@ -15,6 +15,7 @@
 #include "command.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/objects/detect.hpp"
+#include "telenano/objects/detect_report.hpp"
 #include "telenano/objects/scene_file.hpp"
 #include "telenano/surface/write_gsf.hpp"
 #include "telenano/viewer/surface_source.hpp"
@@ -92,19 +93,7 @@ void run_detect(const DetectCliOptions& o) {
   }
 
   if (o.json) {
-    nlohmann::json list = nlohmann::json::array();
-    for (std::size_t i = 0; i < d.particles.size(); ++i) {
-      const auto& p = d.particles[i];
-      list.push_back({{"id", i + 1},
-                      {"type", "sphere"},
-                      {"x", p.x},
-                      {"y", p.y},
-                      {"radius", p.radius},
-                      {"height", p.height},
-                      {"base_z", p.base_z},
-                      {"width", p.width}});
-    }
-    print_json({{"count", d.particles.size()}, {"objects", list}});
+    print_json(objects::detection_report(d));
     for (const auto& line : written) std::cerr << "telenano: note: " << line << '\n';
     return;
   }
