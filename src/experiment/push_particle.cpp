@@ -104,7 +104,8 @@ PushParticleResult run_push_particle(const ExperimentConfig& config, const std::
   // a substep, so single moves overshoot it; the least of them does not.
   // The sensor's reading, the median of the kBreakAwayTicks forward pushes
   // from the first one on (one reading carries the bridge's noise and ADC
-  // step), is sensed_critical_force_N.
+  // step, and is the tick's mean, in which a push of a few substeps is
+  // diluted), is sensed_critical_force_N.
   constexpr std::size_t kBreakAwayTicks = 25;
   std::vector<double> sensed;
   std::array<std::size_t, 7> mode_ticks{};

@@ -139,6 +139,7 @@ void SimulatedAfm::reset(const Vec3& p_fine) {
   reading_.p_ST = stage_state_.coarse + stage_.sensed_position(stage_state_);
   reading_.in_contact = tip_.output.md.attached;
   deflection_ = lateral_deflection_ = 0.0;
+  deflection_sum_ = lateral_deflection_sum_ = 0.0;
   split_normal_ = tip_.output.normal_S;
 }
 
@@ -277,6 +278,8 @@ void SimulatedAfm::substep(double h) noexcept {
                          std::abs(object_.contact.normal_force) > std::abs(tip_.output.normal_force);
   deflection_ = normal_deflection;
   lateral_deflection_ = interaction_.lateral_deflection(tip_.output.f_T_S);
+  deflection_sum_ += deflection_;
+  lateral_deflection_sum_ += lateral_deflection_;
   split_normal_ = on_object ? object_.geometry.normal_S : tip_.output.normal_S;
   const double fmag = sensor_.estimate(deflection_, lateral_deflection_, split_normal_, p_.estimation).norm();
   status_.peak_force = std::max(status_.peak_force, fmag);
@@ -292,9 +295,11 @@ void SimulatedAfm::substep(double h) noexcept {
 }
 
 void SimulatedAfm::sense(double dt) noexcept {
-  // One reading per step, of the last substep's deflections through a
-  // readout of the step's Nyquist bandwidth 1 / (2 dt) (force_sensor.hpp).
-  const BridgeReading br = sensor_.measure(deflection_, lateral_deflection_, rng_, 0.5 / dt);
+  // One reading per step: the mean of its substeps' deflections. This
+  // integrate-and-dump is the reading's anti-aliasing filter; its noise
+  // bandwidth is the 1 / (2 dt) the thermal term assumes (force_sensor.hpp).
+  const double n = static_cast<double>(p_.substeps);
+  const BridgeReading br = sensor_.measure(deflection_sum_ / n, lateral_deflection_sum_ / n, rng_, 0.5 / dt);
   if (br.saturated) {
     status_.flags |= status_flags::kSensorSaturated;
     ++status_.warnings.sensor_saturations;
@@ -319,6 +324,7 @@ const SlaveStatus& SimulatedAfm::step(double dt) noexcept {
     status_.flags |= status_flags::kModeUnresolved;
     ++status_.warnings.unresolved_mode_steps;
   }
+  deflection_sum_ = lateral_deflection_sum_ = 0.0;
   for (int i = 0; i < p_.substeps; ++i) {
     time_force_ = i + 1 == p_.substeps;
     substep(h);

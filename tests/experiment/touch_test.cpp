@@ -175,6 +175,10 @@ TEST(TouchZ, TheForceFilterCutsTheHandsJitterAndKeepsThePullOff) {
       a.hand.jitter_N, b.hand.jitter_N, a.hand.free_rms_N, b.hand.free_rms_N, a.pull_off_N, a.fed_pull_off_N,
       b.fed_pull_off_N, a.predicted.pull_off_force);
   EXPECT_LT(a.hand.jitter_N, 0.9 * b.hand.jitter_N);
+  // The goal: 3 % of the peak. What is left is the lateral channel's noise
+  // through the filter; the stage's jitter above the reading's band is
+  // averaged out in the tick's mean (docs/slave.md).
+  EXPECT_LT(a.hand.jitter_N, 0.03 * a.hand.peak_N);
   // Before contact the hand feels only the sensor's noise, almost all of it the
   // lateral channel's: out of contact the filter passes sqrt(0.101) of that
   // (docs/control.md, "Out of contact"), within the 0.01 N the hand may feel.
@@ -197,6 +201,8 @@ TEST(TouchXy, PushingIntoAFlankGivesALateralForceAgainstTheMotion) {
   EXPECT_GT(r.fz_max_N, 20e-9);
   // Attraction on leaving the flank: a +x pull (the adhesion) before the jump-off.
   EXPECT_GT(r.fx_max_N, 5e-9);
+  // The hand's tick-to-tick jitter within 3 % of its peak.
+  EXPECT_LT(r.hand.jitter_N, 0.03 * r.hand.peak_N);
   expect_hand_keys_match_the_trace(dir);
   EXPECT_GT(r.hand.peak_N, 0.0);
   EXPECT_TRUE(is_png(dir / "force.png"));

@@ -75,7 +75,7 @@ TEST(SimulatedAfm, DefaultsAreThePapersSiliconCase) {
 }
 
 // Approach-retract through the whole instrument (stage servo, substeps,
-// sensing) at 0.1, 1 and 10 um/s: jump-in when the undeflected gap reaches
+// sensing: the reading is the mean over a tick) at 0.1, 1 and 10 um/s: jump-in when the undeflected gap reaches
 // h0 (sampled once a 0.1 ms tick: within the base's motion in one tick), and
 // the largest attraction felt before pull-off within 1 % of the
 // cantilever-instability prediction (-80.64 nN, see tip_interaction_test)
@@ -115,7 +115,11 @@ TEST(SimulatedAfm, ApproachRetractAtSeveralSpeeds) {
     EXPECT_GE(jump_in_base, h0 - tick_motion - 2e-12);
     EXPECT_LE(min_force, -80.64e-9 * 0.99 + tick_force);
     EXPECT_GE(min_force, -80.64e-9 * 1.01);
-    EXPECT_NEAR(min_est, min_force, 0.002 * 80.64e-9);  // through bridge, ADC and eq. 2
+    // Through bridge, ADC and eq. 2, and the reading is the tick's mean: not
+    // below the least force, and within what the force changes over the tick
+    // before the fold and over that tick itself of it.
+    EXPECT_GE(min_est, min_force - 0.002 * 80.64e-9);
+    EXPECT_LE(min_est, min_force + 0.002 * 80.64e-9 + 2.0 * tick_force);
     EXPECT_TRUE(afm.status().ok());
   }
 }

@@ -15,8 +15,9 @@
 //      quasi-static cantilever or, optionally, its first flexural mode
 //      integrated through the substep (cantilever_mode.hpp);
 //   5. protection.
-// After the last substep, one reading: bridge, noise in the step's
-// bandwidth, ADC, force estimate (force_sensor.hpp).
+// After the last substep, one reading of the substeps' mean deflections (the
+// reading's anti-aliasing): bridge, noise in the step's bandwidth, ADC,
+// force estimate (force_sensor.hpp).
 // Protection (eq. 3), on the noise-free estimate of the beam's load: |F_est| above warning_fraction Fz_max raises
 // kForceWarning; above Fz_max the fault kProbeBroken latches: the z setpoint
 // may no longer go below where it was (no motion towards the sample; the z
@@ -189,7 +190,7 @@ class SimulatedAfm final : public Slave {
 
  private:
   void substep(double h) noexcept;
-  // The step's reading from the last substep's deflections (bridge, noise, ADC, estimate).
+  // The step's reading from the mean of its substeps' deflections (bridge, noise, ADC, estimate).
   void sense(double dt) noexcept;
   void solve_object_contact(double h) noexcept;
   void push_object(const objects::ObjectContact& contact, double h) noexcept;
@@ -241,8 +242,12 @@ class SimulatedAfm final : public Slave {
   double deflection_ = 0.0;           // the last substep's true d_theta [m]
   double lateral_deflection_ = 0.0;   // ... and d_y [m]
   Vec3 split_normal_{0.0, 0.0, 1.0};  // ... and the normal its deflection is split along [-]
-  bool time_force_ = false;           // time this substep's force calculation
-  std::int64_t force_ns_ = -1;        // the last one timed [ns]
+  // Sums of the step's substep deflections [m]: the reading is their mean,
+  // the integrate-and-dump anti-aliasing of a reading taken every dt.
+  double deflection_sum_ = 0.0;
+  double lateral_deflection_sum_ = 0.0;
+  bool time_force_ = false;     // time this substep's force calculation
+  std::int64_t force_ns_ = -1;  // the last one timed [ns]
 };
 
 }  // namespace telenano::slave
