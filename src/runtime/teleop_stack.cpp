@@ -142,22 +142,6 @@ control::ControllerParams stack_controller_params(const StackConfig& config, con
   return cp;
 }
 
-Vec3 sensed_force_noise(const slave::ForceSensor& sensor, const physics::Cantilever& cantilever, double bandwidth) {
-  const slave::BridgeParameters& b = sensor.parameters();
-  const double step = sensor.lsb(), noise = b.electronic_noise;
-  // Normal channel, in metres of d_theta: thermal, electronic, ADC step.
-  const double s_n = b.sensitivity;
-  const double d_var = sensor.thermal_rms() * sensor.thermal_rms() * sensor.thermal_band_fraction(bandwidth) +
-                       (noise * s_n) * (noise * s_n) + (step * s_n) * (step * s_n) / 12.0;
-  const double normal = std::sqrt(d_var) / std::abs(cantilever.dtheta_per_fz());
-  // Lateral channel, in volts: the twist's thermal term through s_lat, electronic, ADC step.
-  const double thermal_v = sensor.lateral_thermal_rms() * std::sqrt(sensor.lateral_thermal_band_fraction(bandwidth)) /
-                           sensor.lateral_sensitivity();
-  const double v_var = thermal_v * thermal_v + noise * noise + step * step / 12.0;
-  const double lateral = sensor.lateral_force_per_volt() * std::sqrt(v_var);
-  return Vec3(normal, lateral, normal);
-}
-
 control::ForceEstimatorParams stack_force_filter(const StackConfig& config) {
   control::ForceEstimatorParams f;
   f.mode = config.force_filter;
@@ -165,9 +149,8 @@ control::ForceEstimatorParams stack_force_filter(const StackConfig& config) {
   f.gate = config.force_filter_gate;
   f.free_lateral_tracking_index = config.force_filter_free_lateral_tracking_index;
   const physics::Cantilever cantilever(config.afm.cantilever);
-  f.measurement_noise =
-      sensed_force_noise(slave::ForceSensor(config.afm.sensor, cantilever, config.afm.cantilever_mode), cantilever,
-                         0.5 * config.session.rate_hz);
+  f.measurement_noise = slave::ForceSensor(config.afm.sensor, cantilever, config.afm.cantilever_mode)
+                            .force_noise(0.5 * config.session.rate_hz);
   control::validate(f);
   return f;
 }

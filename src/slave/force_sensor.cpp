@@ -107,4 +107,19 @@ Vec3 ForceSensor::estimate(double deflection, double lateral_deflection, const V
   return Vec3(0.0, fy, deflection / dfz_);
 }
 
+Vec3 ForceSensor::force_noise(double bandwidth) const noexcept {
+  const double noise = p_.electronic_noise;
+  // Normal channel, in metres of d_theta: thermal, electronic, ADC step.
+  const double s_n = p_.sensitivity;
+  const double d_var = thermal_rms_ * thermal_rms_ * thermal_band_fraction(bandwidth) + (noise * s_n) * (noise * s_n) +
+                       (lsb_ * s_n) * (lsb_ * s_n) / 12.0;
+  const double normal = std::sqrt(d_var) / std::abs(dfz_);
+  // Lateral channel, in volts: the twist's thermal term through s_lat, electronic, ADC step.
+  const double thermal_v =
+      lateral_thermal_rms_ * std::sqrt(lateral_thermal_band_fraction(bandwidth)) / lateral_sensitivity_;
+  const double v_var = thermal_v * thermal_v + noise * noise + lsb_ * lsb_ / 12.0;
+  const double lateral = lateral_force_per_volt() * std::sqrt(v_var);
+  return Vec3(normal, lateral, normal);
+}
+
 }  // namespace telenano::slave

@@ -34,7 +34,7 @@ TEST(StackForceFilter, OnByDefaultWithTheSensorsNoise) {
   EXPECT_EQ(f.gate, control::kDefaultForceGate);
   EXPECT_EQ(f.free_lateral_tracking_index, control::kDefaultFreeLateralTrackingIndex);
   // The instrument's own sensor gives the same figures.
-  const Vec3 noise = sensed_force_noise(stack.afm().sensor(), stack.afm().cantilever(), 0.5 * c.session.rate_hz);
+  const Vec3 noise = stack.afm().sensor().force_noise(0.5 * c.session.rate_hz);
   EXPECT_EQ(f.measurement_noise, noise);
   std::printf("sensed force noise: x %.4g N, y %.4g N, z %.4g N\n", noise.x(), noise.y(), noise.z());
   // The paper's sensor read at 1 kHz: the thermal terms in band are pN, the

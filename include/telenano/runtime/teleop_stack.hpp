@@ -136,16 +136,8 @@ std::unique_ptr<master::HapticDevice> make_stack_device(const StackConfig& confi
 // architecture, passivity, damping, deadman, the instrument's eq. 10 gains,
 // the force filter (stack_force_filter).
 control::ControllerParams stack_controller_params(const StackConfig& config, const master::DeviceSpec& spec);
-// The RMS noise of one reading of the sensed tip force per axis of S [N],
-// from the sensor's own figures for a reading of bandwidth B [Hz] (a tick's
-// 1 / (2 dt)): on each channel the thermal term in that band, the
-// electronic noise and the ADC step (uniform, step / sqrt(12)) add in
-// quadrature; the normal channel's over |dtheta_per_fz| gives x and z (the
-// split of a flat contact, and of the decoupled mode), the lateral one's
-// volts times lateral_force_per_volt() gives y (docs/control.md).
-Vec3 sensed_force_noise(const slave::ForceSensor& sensor, const physics::Cantilever& cantilever, double bandwidth);
 // The force filter of the configuration, its measurement noise that of the
-// configuration's sensor and cantilever (sensed_force_noise). Throws what
+// configuration's sensor and cantilever (slave::ForceSensor::force_noise). Throws what
 // their constructors throw (InvalidParameter "sensor.*", the cantilever's names).
 control::ForceEstimatorParams stack_force_filter(const StackConfig& config);
 // The instrument's parameters: substeps raised to keep max_substep at the

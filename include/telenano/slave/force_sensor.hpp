@@ -105,6 +105,15 @@ class ForceSensor {
   double thermal_band_fraction(double bandwidth) const noexcept;
   double lateral_thermal_band_fraction(double bandwidth) const noexcept;
 
+  // The RMS noise of one reading of the estimated tip force per axis of S [N]
+  // for a reading of bandwidth B [Hz] (a tick's 1 / (2 dt)): on each channel
+  // the thermal term in that band, the electronic noise and the ADC step
+  // (uniform, step / sqrt(12)) in quadrature; the normal channel's over
+  // |dtheta_per_fz| gives x and z (the split of a flat contact, and of the
+  // decoupled mode), the lateral one's volts times lateral_force_per_volt()
+  // gives y (docs/control.md, "Measurement noise R").
+  Vec3 force_noise(double bandwidth) const noexcept;
+
   // One reading from the true deflections d_theta, d_y [m], through a
   // readout of bandwidth B [Hz] (inf: the whole thermal variance). Real-time safe.
   BridgeReading measure(double deflection, double lateral_deflection, Rng& rng,
