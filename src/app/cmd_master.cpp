@@ -1,4 +1,4 @@
-// `telenano master --device virtual|scripted|hand|replay [--gui] [...]`: the
+// `telenano master --device virtual|scripted|hand|replay [--fixture SPEC...] [--gui] [...]`: the
 // operator's site: the haptic device and the bilateral controller on the
 // real-time haptic thread (runtime::Session, unchanged) driving the slave
 // station over DDS (telenano slave), headless or in the GUI (--gui: the view
@@ -100,9 +100,10 @@ void run_master(const MasterOptions& o) {
   check_run_seconds(o.seconds);
   check_window_options(o.window);  // before connecting
   const std::string& shot = o.window.screenshot;
-  if (!o.gui && (!o.view_surface.empty() || !shot.empty()))
+  // --view-surface: the local copy of the station's scan, for the GUI's view and the fixtures.
+  if (!o.gui && (!shot.empty() || (!o.view_surface.empty() && o.stack.fixtures.empty())))
     throw InvalidParameter(!shot.empty() ? "--screenshot" : "--view-surface", !shot.empty() ? shot : o.view_surface,
-                           "needs --gui");
+                           "needs --gui (or, for --view-surface, a --fixture)");
   check_interval("--log-interval", o.log_interval, "no log");
   net::MasterStationParams p;
   p.stack = to_stack_config(o.stack);
@@ -188,6 +189,7 @@ void run_master(const MasterOptions& o) {
               {"stopped_by", stop_signalled() ? "signal"
                              : window_closed  ? "window"
                                               : "end"}});
+  doc["fixtures"] = fixtures_json(station.controller());
   if (station.rescans() != nullptr) doc["rescans"] = rescans_json(station.rescans()->rescans());
   if (station.rescans() != nullptr && p.rescan.compensate_drift) {
     const imaging::DriftEstimator drift = station.rescans()->drift();
@@ -210,6 +212,7 @@ void run_master(const MasterOptions& o) {
     for (const net::MasterRescan& r : station.rescans()->rescans())
       std::cout << fmt::format("rescan {} ({}): {}, held {:.2f} s, {} sphere(s) found, {} moved\n", r.index, r.reason,
                                r.status, r.held_s, r.update.detected, r.update.moved);
+  for (const auto& f : doc["fixtures"]["set"]) std::cout << "fixture " << f.get<std::string>() << '\n';
   if (recording) std::cout << recording_line(o.record, *recording);
 }
 
@@ -219,6 +222,7 @@ const RegisterCommand kMaster("master", [](CLI::App& parent) {
   auto o = std::make_shared<MasterOptions>();
   add_operator_options(*cmd, o->stack, "virtual (headless: holds still), scripted, hand (simulated operator) or replay",
                        "Switch the passivity controller off (on by default over the network)");
+  add_fixture_option(*cmd, o->stack.fixtures);
   cmd->add_option("--seconds", o->seconds, "Longest loop time [s] (0: until stopped)")->capture_default_str();
   cmd->add_option("--record", o->record, "Record every tick into this session file");
   cmd->add_flag("--no-deadman", o->no_deadman,
@@ -237,7 +241,8 @@ const RegisterCommand kMaster("master", [](CLI::App& parent) {
                 "Run in the GUI (needs a display, or xvfb-run): the station's scan, the tip, the force and the dents, "
                 "the mouse driving the virtual device; closing the window ends the run");
   cmd->add_option("--view-surface", o->view_surface,
-                  "With --gui: a local copy of the station's scan to show (default: the station's own spec)");
+                  "With --gui or --fixture: a local copy of the station's scan to show and to hold the fixtures "
+                  "on (default: the station's own spec)");
   add_window_options(*cmd, o->window, " (with --gui)");
   add_rescan_options(*cmd, o->rescan);
   add_net_options(*cmd, o->net);

@@ -64,6 +64,16 @@ inline void add_objects_option(CLI::App& cmd, std::string& file) {
   cmd.add_option("--objects", file, "Scene file (TOML) of spheres and rods resting on the scan (docs/objects.md)");
 }
 
+// --fixture SPEC, repeatable: the operator's virtual fixtures (docs/control.md).
+inline void add_fixture_option(CLI::App& cmd, std::vector<std::string>& fixtures) {
+  cmd.add_option("--fixture", fixtures,
+                 "A virtual fixture, repeatable (SI units; docs/control.md): height=H, force=F[,bandwidth=HZ], "
+                 "line=X0,Y0,X1,Y1[,compliance=C], keep-out=X,Y,R (cylinder) | X,Y,Z,R (sphere) | "
+                 "object:N[,margin=M], max-force=FRACTION; each with [,k=N/m][,b=N s/m]")
+      ->expected(1)
+      ->take_all();
+}
+
 // A whole in-process stack: the surface, the operator's side and the instrument.
 inline void add_stack_options(CLI::App& cmd, StackOptions& o) {
   cmd.add_option("--surface", o.surface, "Scan file or synthetic:NAME[,key=value...]")->capture_default_str();
@@ -76,12 +86,7 @@ inline void add_stack_options(CLI::App& cmd, StackOptions& o) {
                  "scan's highest point)");
   cmd.add_flag("--plastic", o.plastic, "Dents stay and the slave feels them (scratching, pushing)");
   cmd.add_option("--seed", o.seed, "Noise seed of the simulated AFM")->capture_default_str();
-  cmd.add_option("--fixture", o.fixtures,
-                 "A virtual fixture, repeatable (SI units; docs/control.md): height=H, force=F[,bandwidth=HZ], "
-                 "line=X0,Y0,X1,Y1[,compliance=C], keep-out=X,Y,R (cylinder) | X,Y,Z,R (sphere) | "
-                 "object:N[,margin=M], max-force=FRACTION; each with [,k=N/m][,b=N s/m]")
-      ->expected(1)
-      ->take_all();
+  add_fixture_option(cmd, o.fixtures);
 }
 
 inline runtime::StackConfig to_stack_config(const StackOptions& o) {

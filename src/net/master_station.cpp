@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "telenano/core/error.hpp"
+#include "telenano/runtime/stack_fixtures.hpp"
 
 namespace telenano::net {
 
@@ -38,6 +39,18 @@ const char* architecture_name(control::Architecture a) {
 
 }  // namespace
 
+// Every object the station published at its start (transient-local: they
+// arrive just after the configuration).
+void MasterStation::wait_for_objects() const {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.connect_timeout);
+  while (remote_->objects().size() < station_.objects) {
+    if (std::chrono::steady_clock::now() > until)
+      throw Error(fmt::format("net: {} of the station's {} objects arrived within {} s", remote_->objects().size(),
+                              station_.objects, params_.connect_timeout));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
 MasterStation::MasterStation(Domain& domain, const MasterStationParams& params)
     : params_(checked(params)), domain_(domain) {
   device_ = runtime::make_stack_device(params_.stack);
@@ -54,21 +67,22 @@ MasterStation::MasterStation(Domain& domain, const MasterStationParams& params)
     cp.stage_limits.max_actuation = std::min(cp.stage_limits.max_actuation, station_.max_actuation);
   cp.slave_timeout = params_.remote.link.timeout;
   cp.slave_fade = params_.fade;
+  // The fixtures see the station's scan (the master's copy), its objects,
+  // its cantilever's stiffness and its Fz_max, as a local stack's do.
+  if (control::active_fixtures(params_.stack.fixtures) != 0) {
+    scan_ = std::make_unique<surface::HeightMap>(load_station_scan(station_, params_.local_scan));
+    heights_ = std::make_unique<runtime::ScanHeights>(*scan_);
+    wait_for_objects();
+    cp.fixtures = runtime::resolve_fixture_objects(params_.stack.fixtures, remote_->objects(), station_.tip_radius);
+    cp.fixture_context = {heights_.get(), station_.kz, station_.max_force};
+  }
   controller_ = std::make_unique<control::BilateralController>(cp, device_->spec());
   session_ = std::make_unique<runtime::Session>(runtime::SessionParts{*device_, *controller_, *remote_, nullptr},
                                                 params_.stack.session);
   if (params_.rescans) {
-    const surface::HeightMap scan = load_station_scan(station_, params_.local_scan);
-    // The picture starts from every object the station published at its
-    // start (transient-local: they arrive just after the configuration).
-    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(params_.connect_timeout);
-    while (remote_->objects().size() < station_.objects) {
-      if (std::chrono::steady_clock::now() > until)
-        throw Error(fmt::format("net: {} of the station's {} objects arrived within {} s", remote_->objects().size(),
-                                station_.objects, params_.connect_timeout));
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    }
-    rescans_ = std::make_unique<MasterRescans>(domain, *remote_, scan, remote_->objects(), params_.rescan);
+    if (!scan_) scan_ = std::make_unique<surface::HeightMap>(load_station_scan(station_, params_.local_scan));
+    wait_for_objects();
+    rescans_ = std::make_unique<MasterRescans>(domain, *remote_, *scan_, remote_->objects(), params_.rescan);
   }
 
   config_writer_ = std::make_unique<Writer<MasterConfigMessage>>(domain);

@@ -384,4 +384,43 @@ TEST(NetCli, BadOptionsAreRefusedNamingThem) {
   EXPECT_NE(r.err.find(net[3]), std::string::npos) << r.err;
 }
 
+// Virtual fixtures on the master station: a height hold 10 nm above the
+// station's scan keeps the scripted approach (20 nm above, 30 nm down) off
+// the surface, so the station feels no contact and no pull-off; the master
+// reports the fixture and the ticks it acted. A bad one is refused before
+// anything connects, naming it.
+TEST(NetCli, TheMastersHeightFixtureKeepsTheStationsTipOffTheSurface) {
+  const auto net = net_args("fixture");
+  const CliResult bad =
+      run_cli(TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "scripted", "--fixture",
+                                                     "height=nan", "--connect-timeout", "0.5"} +
+                                net);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("height = \"nan\""), std::string::npos) << bad.err;
+
+  auto slave = std::async(std::launch::async, [&] {
+    return run_cli(TELENANO_EXE, std::vector<std::string>{"slave", "--no-realtime", "--surface", kSurface, "--seconds",
+                                                          "60", "--json", "--log-interval", "0"} +
+                                     net);
+  });
+  const auto rec = temp_path("fixture.tnrec");
+  const CliResult m = run_cli(
+      TELENANO_EXE, std::vector<std::string>{"master", "--no-realtime", "--device", "scripted", "--fixture",
+                                             "height=10e-9", "--record", rec.string(), "--json", "--stop-slave"} +
+                        net);
+  const CliResult s = slave.get();
+  std::filesystem::remove(rec);
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto mj = nlohmann::json::parse(m.out);
+  ASSERT_EQ(mj["fixtures"]["set"].size(), 1u);
+  EXPECT_EQ(mj["fixtures"]["set"][0].get<std::string>().rfind("height=1e-08", 0), 0u) << mj["fixtures"];
+  EXPECT_GT(mj["fixtures"]["acting_ticks"]["height"].get<int>(), 0);
+  EXPECT_EQ(mj["contact_ticks"].get<int>(), 0);
+  // 10 nm above silicon the van der Waals tail pulls a fraction of a nN.
+  const auto sj = nlohmann::json::parse(s.out);
+  EXPECT_GT(sj["max_attractive_N"].get<double>(), -2e-9);
+  EXPECT_EQ(sj["commands"]["rejected"].get<int>(), 0);
+}
+
 }  // namespace

@@ -96,12 +96,15 @@ class MasterStation {
   void run_publisher() noexcept;
   bool polls_rescans() const noexcept { return rescans_ != nullptr && params_.poll_rescans; }
   void end() noexcept;
+  void wait_for_objects() const;
 
   MasterStationParams params_;
   Domain& domain_;
   std::unique_ptr<master::HapticDevice> device_;
   std::unique_ptr<RemoteSlave> remote_;
   StationConfigMessage station_;
+  std::unique_ptr<surface::HeightMap> scan_;          // the station's scan, for fixtures and rescans
+  std::unique_ptr<control::SurfaceHeights> heights_;  // the height hold's view of it
   std::unique_ptr<control::BilateralController> controller_;
   std::unique_ptr<runtime::Session> session_;
   std::unique_ptr<MasterRescans> rescans_;
