@@ -68,8 +68,10 @@ MasterStation::MasterStation(Domain& domain, const MasterStationParams& params)
   cp.slave_timeout = params_.remote.link.timeout;
   cp.slave_fade = params_.fade;
   // The fixtures see the station's scan (the master's copy), its objects,
-  // its cantilever's stiffness and its Fz_max, as a local stack's do.
-  if (control::active_fixtures(params_.stack.fixtures) != 0) {
+  // its cantilever's stiffness and its Fz_max, as a local stack's do; with
+  // rescans (and so in the GUI, whose Fixtures panel sets them later) the
+  // scan is loaded anyway.
+  if (control::active_fixtures(params_.stack.fixtures) != 0 || params_.rescans) {
     scan_ = std::make_unique<surface::HeightMap>(load_station_scan(station_, params_.local_scan));
     heights_ = std::make_unique<runtime::ScanHeights>(*scan_);
     wait_for_objects();
@@ -79,11 +81,8 @@ MasterStation::MasterStation(Domain& domain, const MasterStationParams& params)
   controller_ = std::make_unique<control::BilateralController>(cp, device_->spec());
   session_ = std::make_unique<runtime::Session>(runtime::SessionParts{*device_, *controller_, *remote_, nullptr},
                                                 params_.stack.session);
-  if (params_.rescans) {
-    if (!scan_) scan_ = std::make_unique<surface::HeightMap>(load_station_scan(station_, params_.local_scan));
-    wait_for_objects();
+  if (params_.rescans)
     rescans_ = std::make_unique<MasterRescans>(domain, *remote_, *scan_, remote_->objects(), params_.rescan);
-  }
 
   config_writer_ = std::make_unique<Writer<MasterConfigMessage>>(domain);
   if (params_.publish_state) state_writer_ = std::make_unique<Writer<MasterStateMessage>>(domain);
