@@ -50,11 +50,17 @@ std::string verified_content(const fs::path& file, X509* ca, const fs::path& ca_
   return ossl::bio_text(out.get());
 }
 
-std::string checked_document(const fs::path& file, X509* ca, const fs::path& ca_file) {
-  const std::string xml = verified_content(file, ca, ca_file);
+void check_governance(const fs::path& file, X509* ca, const fs::path& ca_file) {
   std::string why;
-  if (!xml_well_formed(xml, why)) throw FormatError(file.string(), "XML", "malformed: " + why);
-  return xml;
+  if (!xml_well_formed(verified_content(file, ca, ca_file), why))
+    throw FormatError(file.string(), "XML", "malformed: " + why);
+}
+
+// The permissions document, read once: well-formed, its role and its subject.
+PermissionsDocument checked_permissions(const fs::path& file, X509* ca, const fs::path& ca_file) {
+  PermissionsDocument d = read_permissions(verified_content(file, ca, ca_file));
+  if (!d.well_formed) throw FormatError(file.string(), "XML", "malformed: " + d.why);
+  return d;
 }
 
 }  // namespace
@@ -114,15 +120,14 @@ EnclaveSummary check_enclave(const EnclaveFiles& f) {
                       fmt::format("not issued by {}: {}", f.identity_ca.string(),
                                   X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx.get()))));
 
-  (void)checked_document(f.governance, perm_ca.get(), f.permissions_ca);
-  const std::string perms = checked_document(f.permissions, perm_ca.get(), f.permissions_ca);
-  s.role = permissions_role(perms);
+  check_governance(f.governance, perm_ca.get(), f.permissions_ca);
+  const PermissionsDocument perms = checked_permissions(f.permissions, perm_ca.get(), f.permissions_ca);
+  s.role = perms.role;
   if (s.role.empty()) throw FormatError(f.permissions.string(), "permissions", "grants no telenano role");
-  const std::string granted = permissions_subject(perms);
-  if (granted != s.subject)
+  if (perms.subject != s.subject)
     throw FormatError(
         f.permissions.string(), "permissions",
-        fmt::format("grants \"{}\", not this identity \"{}\" ({})", granted, s.subject, f.certificate.string()));
+        fmt::format("grants \"{}\", not this identity \"{}\" ({})", perms.subject, s.subject, f.certificate.string()));
   return s;
 }
 

@@ -94,30 +94,25 @@ std::string content(const xmlNode* n) {
 
 bool xml_well_formed(const std::string& text, std::string& why) { return parse(text, why) != nullptr; }
 
-std::string permissions_role(const std::string& xml) {
-  std::string why, role;
-  const Doc d = parse(xml, why);
-  if (!d) return "";
+PermissionsDocument read_permissions(const std::string& xml) {
+  PermissionsDocument out;
+  const Doc d = parse(xml, out.why);
+  if (!d) return out;
+  out.well_formed = true;
+  bool have_subject = false;
+  // One walk for both: the first telenano grant's role, the first subject_name.
   visit(xmlDocGetRootElement(d.get()), [&](const xmlNode* n) {
-    if (!named(n, "grant")) return false;
-    const std::string g = attribute(n, "name");
-    for (const char* r : {"master", "slave", "watch"})
-      if (g == fmt::format("telenano_{}", r)) role = r;
-    return !role.empty();
+    if (out.role.empty() && named(n, "grant")) {
+      const std::string g = attribute(n, "name");
+      for (const char* r : {"master", "slave", "watch"})
+        if (g == fmt::format("telenano_{}", r)) out.role = r;
+    } else if (!have_subject && named(n, "subject_name")) {
+      out.subject = content(n);
+      have_subject = true;
+    }
+    return !out.role.empty() && have_subject;
   });
-  return role;
-}
-
-std::string permissions_subject(const std::string& xml) {
-  std::string why, subject;
-  const Doc d = parse(xml, why);
-  if (!d) return "";
-  visit(xmlDocGetRootElement(d.get()), [&](const xmlNode* n) {
-    if (!named(n, "subject_name")) return false;
-    subject = content(n);
-    return true;
-  });
-  return subject;
+  return out;
 }
 
 }  // namespace telenano::net

@@ -110,6 +110,16 @@ TEST(Security, AWellFormedDocumentPassesTheXmlCheckAndAMalformedOneIsNamedByLine
   EXPECT_EQ(permissions_subject(xxe).find("root"), std::string::npos);
   EXPECT_EQ(permissions_subject(permissions_xml(Role::kWatch, "CN=w", valid_for_days(1.0))), "CN=w");
   EXPECT_EQ(permissions_role("<dds"), "");
+  // One read gives the verdict, the role and the subject together.
+  const PermissionsDocument d = read_permissions(permissions_xml(Role::kSlave, "CN=s", valid_for_days(1.0)));
+  EXPECT_TRUE(d.well_formed) << d.why;
+  EXPECT_EQ(d.role, "slave");
+  EXPECT_EQ(d.subject, "CN=s");
+  const PermissionsDocument bad = read_permissions("<dds>\n<grant name=\"telenano_master\">\n</b></dds>");
+  EXPECT_FALSE(bad.well_formed);
+  EXPECT_EQ(bad.why.rfind("line 3: ", 0), 0u) << bad.why;
+  EXPECT_EQ(bad.role, "");
+  EXPECT_EQ(bad.subject, "");
 }
 
 TEST(Security, ABadEnclaveIsRefusedNamingItsFileBeforeAnyParticipantExists) {

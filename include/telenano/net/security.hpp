@@ -63,11 +63,18 @@ std::filesystem::path security_plugin_dir();
 // entity substitution); else false with libxml2's line and reason in `why`.
 bool xml_well_formed(const std::string& text, std::string& why);
 
-// The role a telenano permissions document grants (its first grant named
-// "telenano_<role>"): "master", "slave", "watch", or "" for none or for a
-// document that is not XML.
-std::string permissions_role(const std::string& xml);
-// The subject_name its grant is for ("" when absent or not XML).
-std::string permissions_subject(const std::string& xml);
+// What one read of a permissions document found (libxml2, as xml_well_formed).
+struct PermissionsDocument {
+  bool well_formed = false;  // else libxml2's line and reason in `why`, role and subject ""
+  std::string why;
+  std::string role;     // its first grant named "telenano_<role>": "master", "slave", "watch"; "" for none
+  std::string subject;  // the first subject_name ("" when absent)
+};
+PermissionsDocument read_permissions(const std::string& xml);
+
+// The role alone ("" for none or for a document that is not XML).
+inline std::string permissions_role(const std::string& xml) { return read_permissions(xml).role; }
+// The subject alone ("" when absent or not XML).
+inline std::string permissions_subject(const std::string& xml) { return read_permissions(xml).subject; }
 
 }  // namespace telenano::net
