@@ -130,8 +130,11 @@ inline net::LinkParams to_link_params(const NetOptions& o) {
 }
 
 // {"sent", "received", "lost", "late", "gaps", "link_losses", "reconnects",
-//  "closes", "max_gap_s", "up", "rtt_us": {"p50", "p99", "max", "count"}}.
+//  "closes", "max_gap_s", "up", "rtt_us": {"p50", "p99", "max", "count"},
+//  "refused_participants", "refused": {"unauthenticated", "authentication",
+//  "permissions", "endpoint"}, "admitted_participants"} (DDS Security: 0 without it).
 inline nlohmann::json link_json(const net::LinkSnapshot& s) {
+  const net::RefusalCounts& r = s.refusals;
   return {{"sent", s.sent},
           {"received", s.received},
           {"lost", s.lost},
@@ -144,16 +147,32 @@ inline nlohmann::json link_json(const net::LinkSnapshot& s) {
           {"max_gap_s", s.max_gap},
           {"up", s.up},
           {"rtt_us",
-           {{"p50", 1e6 * s.rtt_p50}, {"p99", 1e6 * s.rtt_p99}, {"max", 1e6 * s.rtt_max}, {"count", s.rtt_count}}}};
+           {{"p50", 1e6 * s.rtt_p50}, {"p99", 1e6 * s.rtt_p99}, {"max", 1e6 * s.rtt_max}, {"count", s.rtt_count}}},
+          {"refused_participants", r.participants()},
+          {"refused",
+           {{"unauthenticated", r.unauthenticated},
+            {"authentication", r.authentication},
+            {"permissions", r.permissions},
+            {"endpoint", r.endpoint}}},
+          {"admitted_participants", r.admitted}};
 }
 
-// One line for the log: packets, losses, gaps, round trip.
+// One line for the log: packets, losses, gaps, round trip; the participants
+// DDS Security refused, when there were any.
 inline std::string link_line(const char* who, const net::LinkSnapshot& s) {
+  const net::RefusalCounts& r = s.refusals;
+  const std::string refused =
+      r.participants() == 0
+          ? std::string()
+          : fmt::format(
+                ", refused participants {} ({} without security, {} failed authentication, {} permissions, "
+                "{} endpoints)",
+                r.participants(), r.unauthenticated, r.authentication, r.permissions, r.endpoint);
   return fmt::format(
       "{}: link {}, sent {}, received {}, lost {}, late {}, gaps {} (longest {:.1f} ms), "
-      "link losses {}, rtt p50 {:.0f} us p99 {:.0f} us max {:.0f} us",
+      "link losses {}, rtt p50 {:.0f} us p99 {:.0f} us max {:.0f} us{}",
       who, s.up ? "up" : "down", s.sent, s.received, s.lost, s.late, s.gaps, 1e3 * s.max_gap, s.link_losses,
-      1e6 * s.rtt_p50, 1e6 * s.rtt_p99, 1e6 * s.rtt_max);
+      1e6 * s.rtt_p50, 1e6 * s.rtt_p99, 1e6 * s.rtt_max, refused);
 }
 
 }  // namespace telenano::app

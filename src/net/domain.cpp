@@ -14,6 +14,7 @@
 #include "dds_check.hpp"
 #include "telenano/core/error.hpp"
 #include "telenano/core/realtime.hpp"
+#include "telenano/net/refusals.hpp"
 
 namespace telenano::net {
 
@@ -101,15 +102,22 @@ std::string cyclone_config(const DomainParams& p) {
         "<Internal><MultipleReceiveThreads>false</MultipleReceiveThreads></Internal>",
         fifo);
   }
+  // With DDS Security, the discovery trace (to no file: telenano's sink
+  // reads it, net/refusals.hpp): what the station is told of the
+  // participants it refuses. Discovery lines are written as participants and
+  // endpoints come and go, none per sample.
+  const std::string tracing =
+      p.security_dir.empty() ? ""
+                             : "<Tracing><Category>discovery</Category><OutputFile>/dev/null</OutputFile></Tracing>";
   // SPDPInterval 1 s: with multicast off a lost first announcement would
   // otherwise delay discovery by the 30 s default (a lossy link loses some).
   return fmt::format(
       "<CycloneDDS><Domain Id=\"any\">"
       "<General><Interfaces>{}</Interfaces><AllowMulticast>false</AllowMulticast></General>"
       "<Discovery><ParticipantIndex>auto</ParticipantIndex><MaxAutoParticipantIndex>32</MaxAutoParticipantIndex>"
-      "<Peers>{}</Peers><SPDPInterval>1s</SPDPInterval></Discovery>{}"
+      "<Peers>{}</Peers><SPDPInterval>1s</SPDPInterval></Discovery>{}{}"
       "</Domain></CycloneDDS>",
-      interfaces, peers, threads);
+      interfaces, peers, threads, tracing);
 }
 
 std::string insecure_network_warning(const DomainParams& p) {
@@ -163,9 +171,12 @@ Domain::Domain(const DomainParams& params) : params_(params) {
     }
     it = r.domains.emplace(params_.domain_id, e).first;
   }
+  // Before the participant: its first discovery lines are read as a secure one's.
+  if (secure()) watch_refusals(params_.domain_id);
   const dds_entity_t p = dds_create_participant(params_.domain_id, qos, nullptr);
   if (qos != nullptr) dds_delete_qos(qos);
   if (p < 0) {
+    if (secure()) release_refusals(params_.domain_id);
     if (it->second.users == 0) {
       if (it->second.domain > 0) dds_delete(it->second.domain);
       r.domains.erase(it);
@@ -183,6 +194,7 @@ Domain::~Domain() {
   Registry& r = registry();
   std::lock_guard<std::mutex> lock(r.mutex);
   dds_delete(participant_);
+  if (secure()) release_refusals(params_.domain_id);
   auto it = r.domains.find(params_.domain_id);
   if (it != r.domains.end() && --it->second.users == 0) {
     if (it->second.domain > 0) dds_delete(it->second.domain);

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "telenano/core/error.hpp"
+#include "telenano/net/domain.hpp"
 
 namespace telenano::net {
 
@@ -79,6 +80,7 @@ LinkSnapshot LinkMonitor::snapshot() const noexcept {
   s.rtt_p50 = 1e-9 * rtt_.percentile(0.50);
   s.rtt_p99 = 1e-9 * rtt_.percentile(0.99);
   s.rtt_max = 1e-9 * rtt_.max();
+  if (refusals_of_ != nullptr) s.refusals = refusals_of_->refusals();
   return s;
 }
 

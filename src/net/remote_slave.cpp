@@ -41,6 +41,7 @@ bool finite(const control::StageCommand& c) noexcept {
 RemoteSlave::RemoteSlave(Domain& domain, const RemoteSlaveParams& params)
     : params_(checked(params)), domain_(domain), session_(new_session_id()), monitor_(params.link) {
   status_.fault = slave::SlaveFault::kNone;
+  monitor_.count_refusals_of(domain);
   command_writer_ = std::make_unique<Writer<CommandMessage>>(domain);
   request_writer_ = std::make_unique<Writer<RequestMessage>>(domain);
   config_reader_ = std::make_unique<Reader<StationConfigMessage>>(domain);

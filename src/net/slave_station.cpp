@@ -67,6 +67,7 @@ SlaveStation::SlaveStation(Domain& domain, const SlaveStationParams& params)
       validator_(
           limits_for(params, runtime::stack_afm_parameters(params.stack, runtime::stack_start(params.stack, scan_)))),
       monitor_(params.link) {
+  monitor_.count_refusals_of(domain);
   const Vec3 start = runtime::stack_start(params_.stack, scan_);
   const slave::SimulatedAfmParameters ap = runtime::stack_afm_parameters(params_.stack, start);
   afm_ = std::make_unique<slave::SimulatedAfm>(ap, scan_);
@@ -336,6 +337,7 @@ void SlaveStation::run_network() noexcept {
   const std::int64_t period = std::llround(period_ * 1e9);
   const std::int64_t timeout = std::llround(params_.link.timeout * 1e9);
   std::int64_t next = monotonic_ns();
+  std::int64_t refusals_checked = next;
   while (!stop_.load(std::memory_order_acquire)) {
     next += period;
     std::int64_t now = monotonic_ns();
@@ -381,6 +383,11 @@ void SlaveStation::run_network() noexcept {
       }
     }
     (void)monitor_.check(now);
+    // Once a second: a handshake that never completed is then counted and logged as a refusal.
+    if (now - refusals_checked > 1'000'000'000) {
+      refusals_checked = now;
+      (void)domain_.refusals();
+    }
   }
 }
 

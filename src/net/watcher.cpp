@@ -5,6 +5,7 @@
 namespace telenano::net {
 
 Watcher::Watcher(Domain& domain, const LinkParams& link) : monitor_(link) {
+  monitor_.count_refusals_of(domain);
   station_reader_ = std::make_unique<Reader<StationConfigMessage>>(domain, [this] { on_configs(); });
   master_config_reader_ = std::make_unique<Reader<MasterConfigMessage>>(domain, [this] { on_configs(); });
   state_reader_ = std::make_unique<Reader<StateMessage>>(domain, [this] { on_slave_state(); });

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,50 @@ TEST(KeysCli, AStationOnTheLoopbackWithoutSecurityIsNotWarnedAndABadRoleIsRefuse
   r = run_cli(TELENANO_EXE, {"keys", "add", temp_path("no_keystore").string(), "--role", "admin"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("role"), std::string::npos) << r.err;
+}
+
+// The station's own account of the masters it refuses: one line each on its
+// stderr, and the counts by reason in its --json link statistics.
+TEST(KeysCli, ASecureStationLogsTheMastersItRefusesAndCountsThemInItsLinkStatistics) {
+  const auto lab = temp_path("cli_lab_keys");
+  const auto foreign = temp_path("cli_foreign_keys");
+  for (const auto& dir : {lab, foreign}) {
+    std::filesystem::remove_all(dir);
+    ASSERT_EQ(run_cli(TELENANO_EXE, {"keys", "create-ca", dir.string()}).exit_code, 0);
+  }
+  ASSERT_EQ(run_cli(TELENANO_EXE, {"keys", "add", lab.string(), "--role", "slave", "--name", "slave"}).exit_code, 0);
+  ASSERT_EQ(run_cli(TELENANO_EXE, {"keys", "add", foreign.string(), "--role", "master", "--name", "master"}).exit_code,
+            0);
+  const auto net = keys_net("refusals");
+  auto slave = std::async(std::launch::async, [&] {
+    return run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime",
+                                      "--seconds", "9", "--json", "--log-interval", "0", "--security", lab.string()},
+                                     net));
+  });
+  const std::vector<std::string> master = {"master", "--no-realtime", "--device", "scripted", "--connect-timeout", "4"};
+  auto keyless = std::async(std::launch::async, [&] { return run_cli(TELENANO_EXE, cat(master, net)); });
+  const CliResult f = run_cli(TELENANO_EXE, cat(cat(master, {"--security", foreign.string()}), net));
+  const CliResult k = keyless.get();
+  const CliResult s = slave.get();
+  std::filesystem::remove_all(lab);
+  std::filesystem::remove_all(foreign);
+  EXPECT_NE(k.exit_code, 0) << "a master without keys found the station";
+  EXPECT_NE(f.exit_code, 0) << "another CA's master found the station";
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.err.find("refused participant"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("no DDS Security identity"), std::string::npos) << s.err;
+  EXPECT_NE(s.err.find("authentication failed"), std::string::npos) << s.err;
+  const auto j = nlohmann::json::parse(s.out);
+  // At least: another test process may share the domain id (not the namespace).
+  EXPECT_GE(j["link"]["refused_participants"].get<int>(), 2) << j["link"].dump();
+  EXPECT_GE(j["link"]["refused"]["unauthenticated"].get<int>(), 1);
+  EXPECT_GE(j["link"]["refused"]["authentication"].get<int>(), 1);
+  EXPECT_TRUE(j["link"]["admitted_participants"].is_number_integer());
+  // And the stage stayed held: nothing of theirs reached the station's validator.
+  EXPECT_EQ(j["commands"]["accepted"].get<int>(), 0);
+  EXPECT_EQ(j["commands"]["rejected"].get<int>(), 0);
+  EXPECT_EQ(j["link"]["received"].get<int>(), 0);
+  EXPECT_TRUE(j["holding"].get<bool>());
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include "telenano/core/error.hpp"
 #include "telenano/net/channels.hpp"
 #include "telenano/net/messages.hpp"
+#include "telenano/net/refusals.hpp"
 
 namespace telenano::net {
 namespace {
@@ -177,11 +178,35 @@ TEST(SecurityRefusal, KeylessForeignExpiredAndWatcherMastersAreRefusedAndTheStag
     test::Child watcher([&] { return watcher_commanding(watcher_dp, s, s.watcher); });
     test::Child control([&] { return lab_master(master_dp, s, s.control); });
 
+    // The counts are the process's for the domain id: earlier tests' are taken off.
+    const RefusalCounts before = refusals(master_dp.domain_id);
+    const auto since = [&](const RefusalCounts& c) {
+      RefusalCounts d;
+      d.unauthenticated = c.unauthenticated - before.unauthenticated;
+      d.authentication = c.authentication - before.authentication;
+      d.permissions = c.permissions - before.permissions;
+      d.endpoint = c.endpoint - before.endpoint;
+      d.admitted = c.admitted - before.admitted;
+      return d;
+    };
     Domain domain(test::secure_domain(ns, k.lab, "slave"));
     SlaveStation station(domain, sp);
     station.start();
     s.station_up = true;
     for (test::Child* c : {&keyless, &foreign, &expired, &watcher}) EXPECT_EQ(c->wait(60.0), 0);
+    // The station's own account (net/refusals.hpp): the keyless master
+    // refused as unauthenticated; the foreign CA's by its handshake, which
+    // never completed (whichever side checked the other's certificate;
+    // counted once kHandshakeGrace passed or the master left); the watcher
+    // admitted. The expired identity never made a participant (Cyclone
+    // refuses it locally), and the watcher never made a command writer: of
+    // those the station sees nothing to refuse.
+    (void)test::eventually(
+        [&] {
+          const RefusalCounts r = since(station.stats().link.refusals);
+          return r.unauthenticated >= 1 && r.authentication >= 1;
+        },
+        30.0);
     const SlaveStationStats refused = station.stats();
     s.control_go = true;
     EXPECT_EQ(control.wait(60.0), 0);
@@ -194,11 +219,21 @@ TEST(SecurityRefusal, KeylessForeignExpiredAndWatcherMastersAreRefusedAndTheStag
     EXPECT_EQ(refused.commands.rejected(), 0u);
     EXPECT_EQ(refused.link.received, 0u);
     EXPECT_TRUE(refused.holding);
+    const RefusalCounts r = since(refused.link.refusals);
+    EXPECT_EQ(r.unauthenticated, 1u) << "the keyless master";
+    EXPECT_EQ(r.authentication, 1u) << "the foreign CA's master";
+    EXPECT_EQ(r.permissions, 0u);
+    EXPECT_EQ(r.endpoint, 0u);
+    EXPECT_EQ(r.participants(), 2u);
+    EXPECT_EQ(r.admitted, 1u) << "the watcher, whose keys are the lab's";
+    EXPECT_EQ(since(domain.refusals()).participants(), 2u);
     // The lab's master, sending the very same commands, drives it.
     EXPECT_GT(s.control.max_matched, 0u);
     // (once it stops, the station holds again after its link timeout)
     EXPECT_GT(after.commands.accepted, 0u);
     EXPECT_GT(after.link.received, 0u);
+    EXPECT_EQ(since(after.link.refusals).participants(), 2u) << "the lab's master is not refused";
+    EXPECT_EQ(since(after.link.refusals).admitted, 2u);
   }
   // Each refusal, as its master saw it.
   EXPECT_EQ(s.keyless.joined, 1);

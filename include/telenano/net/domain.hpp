@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "telenano/net/refusals.hpp"
 #include "telenano/net/security.hpp"
 
 namespace telenano::net {
@@ -93,6 +94,8 @@ class Domain {
   // Whether the participant runs with DDS Security, and the enclave's identity.
   bool secure() const noexcept { return !params_.security_dir.empty(); }
   const EnclaveSummary& enclave() const noexcept { return enclave_; }
+  // The remote participants this domain refused and admitted (net/refusals.hpp); none without security.
+  RefusalCounts refusals() const noexcept { return secure() ? net::refusals(params_.domain_id) : RefusalCounts{}; }
 
  private:
   DomainParams params_;

@@ -12,9 +12,12 @@
 #include <atomic>
 #include <cstdint>
 
+#include "telenano/net/refusals.hpp"
 #include "telenano/runtime/loop_stats.hpp"
 
 namespace telenano::net {
+
+class Domain;
 
 struct LinkParams {
   double timeout = 20e-3;  // nothing from the peer for this long: the link is lost [s], > 0
@@ -41,6 +44,7 @@ struct LinkSnapshot {
   double rtt_p50 = 0.0;             // [s]
   double rtt_p99 = 0.0;             // [s]
   double rtt_max = 0.0;             // [s]
+  RefusalCounts refusals;           // DDS Security: the participants this side refused and admitted
 };
 
 class LinkMonitor {
@@ -64,6 +68,8 @@ class LinkMonitor {
   // Any network thread: the peer announced its end (or this side ends): the
   // next silence is counted as a close, not as a link loss.
   void expect_end() noexcept { ending_.store(true, std::memory_order_release); }
+  // Setup: the snapshots carry the refusals of this side's secure domain.
+  void count_refusals_of(const Domain& domain) noexcept { refusals_of_ = &domain; }
 
   // Any thread.
   LinkSnapshot snapshot() const noexcept;
@@ -88,6 +94,7 @@ class LinkMonitor {
       reconnects_{0}, peer_sessions_{0};
   std::atomic<std::int64_t> max_gap_ns_{0};
   runtime::DurationHistogram rtt_;
+  const Domain* refusals_of_ = nullptr;
 };
 
 }  // namespace telenano::net
