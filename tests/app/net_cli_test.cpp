@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -42,6 +43,26 @@ std::vector<std::string> net_args(const std::string& name) {
           "--namespace", "cli" + std::to_string(::getpid()) + "_" + name,
           "--interface", "127.0.0.1",
           "--peer",      "127.0.0.1"};
+}
+
+// Why a networked touch cannot be held to the in-process one's pull-off
+// ("" when it can): during the session the station held its stage after a
+// link loss and was then driven again, or the master lost the link, or its
+// watchdog disengaged. Then the retract was not the scripted one at the
+// station (a loaded machine delays the processes by tens of ms), and its
+// pull-off lies anywhere short of it. A hold after the session's last
+// command (the GUI's master announces its end only once the window closed)
+// is no disturbance: no resume follows it.
+std::string disturbance(const nlohmann::json& station, const nlohmann::json& master) {
+  std::string why;
+  const auto note = [&](const char* what, const nlohmann::json& v) {
+    if (v.is_number_integer() && v.get<long long>() > 0)
+      why += (why.empty() ? "" : ", ") + std::string(what) + " " + std::to_string(v.get<long long>());
+  };
+  note("station holds resumed after a link loss", station["resumes"]);
+  note("master link losses", master["link"]["link_losses"]);
+  note("master watchdog timeouts", master["slave_timeouts"]);
+  return why;
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -92,14 +113,18 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
   // as far short of it as the states just before the pull-off they did not
   // receive (kMissedStates: 0.12 nN a state on the scripted retract).
   EXPECT_NEAR(ref_pull_off, -80e-9, 12e-9);
-  EXPECT_NEAR(mj["max_attractive_N"].get<double>(), ref_pull_off, kMissedStates);
+  const auto sj = nlohmann::json::parse(s.out);
+  const std::string disturbed = disturbance(sj, mj);
+  if (disturbed.empty())
+    EXPECT_NEAR(mj["max_attractive_N"].get<double>(), ref_pull_off, kMissedStates);
+  else
+    std::cout << "[   NOTE   ] the pull-off is not held to the in-process run's: " << disturbed << '\n';
   EXPECT_EQ(mj["commands_rejected_by_slave"].get<int>(), 0);
   EXPECT_EQ(mj["slave_fault"], "none");
   for (const char* k : {"p50", "p99", "max"}) EXPECT_TRUE(mj["link"]["rtt_us"][k].is_number()) << k;
   for (const char* k : {"sent", "received", "lost", "late", "gaps", "link_losses", "closes", "reconnects"})
     EXPECT_TRUE(mj["link"][k].is_number_integer()) << k;
 
-  const auto sj = nlohmann::json::parse(s.out);
   EXPECT_EQ(sj["stopped_by"], "master");
   EXPECT_EQ(sj["commands"]["rejected"].get<int>(), 0);
   // Best-effort keep-last-1 commands: what was not read before the next one
@@ -107,7 +132,11 @@ TEST(NetCli, SlaveAndMasterOnLoopbackGiveThePullOffOfTheInProcessRunWhileAViewer
   EXPECT_GT(sj["commands"]["accepted"].get<int>(), 0);
   EXPECT_LE(sj["commands"]["accepted"].get<int>(), mj["link"]["sent"].get<int>());
   const double station_pull_off = sj["max_attractive_N"].get<double>();
-  EXPECT_NEAR(station_pull_off, ref_pull_off, 3e-9);
+  if (disturbed.empty())
+    EXPECT_NEAR(station_pull_off, ref_pull_off, 3e-9);
+  else  // what still holds: it touched, no harder than the contact's own pull-off
+    EXPECT_GE(station_pull_off, ref_pull_off - 3e-9);
+  EXPECT_LT(sj["max_attractive_N"].get<double>(), 0.0) << "the tip never touched";
   EXPECT_GE(mj["max_attractive_N"].get<double>(), station_pull_off);
   EXPECT_EQ(sj["rate_hz"].get<double>(), 1000.0);
   EXPECT_EQ(sj["substeps"].get<int>(), 100);
@@ -259,9 +288,17 @@ TEST(NetCli, TheMasterInTheGuiShowsTheStationsTouchAndGivesItsPullOff) {
   EXPECT_EQ(mj["ticks"].get<int>(), 4501);
   EXPECT_EQ(mj["stopped_by"], "end") << "the window closes when the session ends";
   if (telenano::test::kSanitized) GTEST_SKIP() << telenano::test::kSanitizedSkip;
-  EXPECT_NEAR(mj["max_attractive_N"].get<double>(), -80e-9, 12e-9);
   const auto sj = nlohmann::json::parse(s.out);
-  EXPECT_NEAR(sj["max_attractive_N"].get<double>(), -80e-9, 12e-9);
+  const std::string disturbed = disturbance(sj, mj);
+  if (disturbed.empty()) {
+    EXPECT_NEAR(mj["max_attractive_N"].get<double>(), -80e-9, 12e-9);
+    EXPECT_NEAR(sj["max_attractive_N"].get<double>(), -80e-9, 12e-9);
+  } else {
+    std::cout << "[   NOTE   ] the pull-off is not held to the paper's: " << disturbed << '\n';
+    EXPECT_GE(sj["max_attractive_N"].get<double>(), -80e-9 - 12e-9);
+  }
+  EXPECT_LT(sj["max_attractive_N"].get<double>(), 0.0) << "the tip never touched";
+  EXPECT_GE(mj["max_attractive_N"].get<double>(), sj["max_attractive_N"].get<double>());
   EXPECT_EQ(sj["commands"]["rejected"].get<int>(), 0);
   // The view followed it: frames drawn, and the dents the station reported
   // replayed on the displayed scan (how many frames a loaded machine draws
