@@ -2,6 +2,7 @@
 // and [security] dir: the keystore made in three commands, each enclave
 // listed as usable, and a bad keystore refused naming its file before the
 // station joins anything.
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -118,16 +119,19 @@ TEST(KeysCli, ASecureStationLogsTheMastersItRefusesAndCountsThemInItsLinkStatist
   ASSERT_EQ(run_cli(TELENANO_EXE, {"keys", "add", foreign.string(), "--role", "master", "--name", "master"}).exit_code,
             0);
   const auto net = keys_net("refusals");
-  auto slave = std::async(std::launch::async, [&] {
-    return run_cli(TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime",
-                                      "--seconds", "9", "--json", "--log-interval", "0", "--security", lab.string()},
-                                     net));
-  });
-  const std::vector<std::string> master = {"master", "--no-realtime", "--device", "scripted", "--connect-timeout", "4"};
+  telenano::test::CliProcess slave = telenano::test::start_cli(
+      TELENANO_EXE, cat({"slave", "--surface", "synthetic:tips,xres=64,yres=64", "--no-realtime", "--seconds", "120",
+                         "--json", "--log-interval", "0", "--security", lab.string()},
+                        net));
+  ASSERT_TRUE(telenano::test::wait_for_stderr(slave, "slave station on DDS domain", 60.0)) << slave.err_seen;
+  const std::vector<std::string> master = {"master", "--no-realtime", "--device", "scripted", "--connect-timeout", "6"};
   auto keyless = std::async(std::launch::async, [&] { return run_cli(TELENANO_EXE, cat(master, net)); });
   const CliResult f = run_cli(TELENANO_EXE, cat(cat(master, {"--security", foreign.string()}), net));
   const CliResult k = keyless.get();
-  const CliResult s = slave.get();
+  // The foreign master's handshake never completed: refused once it left (or 3 s on).
+  EXPECT_TRUE(telenano::test::wait_for_stderr(slave, "authentication failed", 60.0)) << slave.err_seen;
+  ::kill(slave.pid, SIGTERM);
+  const CliResult s = telenano::test::finish_cli(slave);
   std::filesystem::remove_all(lab);
   std::filesystem::remove_all(foreign);
   EXPECT_NE(k.exit_code, 0) << "a master without keys found the station";
