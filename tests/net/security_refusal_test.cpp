@@ -166,11 +166,18 @@ TEST(SecurityRefusal, KeylessForeignExpiredAndWatcherMastersAreRefusedAndTheStag
   }
   // One domain and namespace for all (named here: test_domain is the process's own).
   const char* ns = "refusal";
-  const DomainParams keyless_dp = test::test_domain(ns);
-  const DomainParams foreign_dp = test::secure_domain(ns, k.foreign, "master");
-  const DomainParams expired_dp = test::secure_domain(ns, k.lab, "expired");
-  const DomainParams watcher_dp = test::secure_domain(ns, k.lab, "watch");
-  const DomainParams master_dp = test::secure_domain(ns, k.lab, "master");
+  // A domain id no other test takes (theirs are 100-219, test_domain): the
+  // station counts refusals per domain id, and would count another test's
+  // participants on it too.
+  const auto own = [](DomainParams p) {
+    p.domain_id = 230;
+    return p;
+  };
+  const DomainParams keyless_dp = own(test::test_domain(ns));
+  const DomainParams foreign_dp = own(test::secure_domain(ns, k.foreign, "master"));
+  const DomainParams expired_dp = own(test::secure_domain(ns, k.lab, "expired"));
+  const DomainParams watcher_dp = own(test::secure_domain(ns, k.lab, "watch"));
+  const DomainParams master_dp = own(test::secure_domain(ns, k.lab, "master"));
   {
     test::Child keyless([&] { return try_to_command(keyless_dp, s, s.keyless); });
     test::Child foreign([&] { return try_to_command(foreign_dp, s, s.foreign); });
@@ -189,7 +196,7 @@ TEST(SecurityRefusal, KeylessForeignExpiredAndWatcherMastersAreRefusedAndTheStag
       d.admitted = c.admitted - before.admitted;
       return d;
     };
-    Domain domain(test::secure_domain(ns, k.lab, "slave"));
+    Domain domain(own(test::secure_domain(ns, k.lab, "slave")));
     SlaveStation station(domain, sp);
     station.start();
     s.station_up = true;
